@@ -1,0 +1,1 @@
+# Coarse-graining and layer metrics arrive with the analysis issue.

@@ -1,0 +1,3 @@
+dpm_add_driver(ParticleWallImpact ParticleWallImpact.cpp)
+dpm_add_driver(ParticleParticleCollision ParticleParticleCollision.cpp)
+dpm_add_driver(SphereOnPlane SphereOnPlane.cpp)

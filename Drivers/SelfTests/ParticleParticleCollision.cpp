@@ -1,0 +1,53 @@
+// Sphere 1 (--radius) hits sphere 2 (--radius2, at rest at the origin) at --speed, --angle degrees
+// from the line of centres (z), with --spin about y.
+#include "Drivers/SelfTests/CollisionRecorder.h"
+#include "Drivers/SelfTests/SpeciesOptions.h"
+#include "Kernel/Simulation.h"
+
+using namespace dpm;
+
+class ParticleParticleCollision : public Simulation {
+ public:
+  ParticleParticleCollision() : Simulation("ParticleParticleCollision") { setTimeMax(2e-3); }
+
+ protected:
+  void addOptions(Options& o) override {
+    species_.add(o);
+    o.add("radius", radius_, "m", "radius of the moving sphere", Range::above(0.0));
+    o.add("radius2", radius2_, "m", "radius of the sphere at rest; 0: same as --radius", Range::atLeast(0.0));
+    o.add("speed", speed_, "m/s", "approach speed", Range::above(0.0));
+    o.add("angle", angle_, "deg", "approach angle from the line of centres", {0.0, 90.0, false, true});
+    o.add("spin", spin_, "rad/s", "angular velocity of the moving sphere about y", {});
+  }
+
+  void setupInitialConditions() override {
+    const double r2 = radius2_ > 0.0 ? radius2_ : radius_;
+    const double m1 = sphereMass(radius_, species_.density), m2 = sphereMass(r2, species_.density);
+    const SpeciesParameters s = species_.make(m1 * m2 / (m1 + m2));
+    species().add(s);
+    setGravity(Vec3::Zero());
+    const double reff = radius_ * r2 / (radius_ + r2);
+    const double range = s.usesAdhesion() ? s.adhesionForcePerRadius() * reff / s.adhesionStiffness : 0.0;
+    const double a = angle_ * M_PI / 180.0;
+    particles().add(Vec3::Zero(), Vec3::Zero(), r2, s.density, 0);
+    particles().add(Vec3(0, 0, radius_ + r2 + range + 0.01 * reff), speed_ * Vec3(std::sin(a), 0, -std::cos(a)),
+                    radius_, s.density, 0, Vec3(0, spin_, 0));
+    recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
+  }
+
+  void actionsAfterTimeStep() override {
+    const ParticleStore& p = particles();
+    const std::size_t mover = p.id[0] == 1 ? 0 : 1, target = 1 - mover;
+    const double overlap = p.radius[0] + p.radius[1] - (p.position[mover] - p.position[target]).norm();
+    recorder_->observe(time(), overlap, p.velocity[mover] - p.velocity[target], p.angularVelocity[mover]);
+  }
+  bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
+  void actionsAfterSolve() override { recorder_->write(summary()); }
+
+ private:
+  SpeciesOptions species_;
+  double radius_ = 18.5e-6, radius2_ = 0.0, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0;
+  std::unique_ptr<CollisionRecorder> recorder_;
+};
+
+int main(int argc, char** argv) { return runDriver<ParticleParticleCollision>(argc, argv); }

@@ -1,0 +1,49 @@
+// One sphere hits the flat wall z = 0 at --speed, --angle degrees from the normal, with --spin
+// about y (positive: rolls forward, +x, without slip when spin = speed/radius).
+#include "Drivers/SelfTests/CollisionRecorder.h"
+#include "Drivers/SelfTests/SpeciesOptions.h"
+#include "Kernel/Simulation.h"
+#include "Walls/PlaneWall.h"
+
+using namespace dpm;
+
+class ParticleWallImpact : public Simulation {
+ public:
+  ParticleWallImpact() : Simulation("ParticleWallImpact") { setTimeMax(2e-3); }
+
+ protected:
+  void addOptions(Options& o) override {
+    species_.add(o);
+    o.add("radius", radius_, "m", "particle radius", Range::above(0.0));
+    o.add("speed", speed_, "m/s", "impact speed", Range::above(0.0));
+    o.add("angle", angle_, "deg", "impact angle from the wall normal", {0.0, 90.0, false, true});
+    o.add("spin", spin_, "rad/s", "angular velocity about y before impact", {});
+    o.add("gravity", gravity_, "m/s^2", "gravity towards the wall", Range::atLeast(0.0));
+  }
+
+  void setupInitialConditions() override {
+    const SpeciesParameters s = species_.make(sphereMass(radius_, species_.density));
+    species().add(s);
+    setGravity(Vec3(0, 0, -gravity_));
+    addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
+    const double range = s.usesAdhesion() ? s.adhesionForcePerRadius() * radius_ / s.adhesionStiffness : 0.0;
+    const double a = angle_ * M_PI / 180.0;
+    particles().add(Vec3(0, 0, radius_ + range + 0.01 * radius_), speed_ * Vec3(std::sin(a), 0, -std::cos(a)), radius_,
+                    s.density, 0, Vec3(0, spin_, 0));
+    recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
+  }
+
+  void actionsAfterTimeStep() override {
+    const ParticleStore& p = particles();
+    recorder_->observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0]);
+  }
+  bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
+  void actionsAfterSolve() override { recorder_->write(summary()); }
+
+ private:
+  SpeciesOptions species_;
+  double radius_ = 18.5e-6, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, gravity_ = 0.0;
+  std::unique_ptr<CollisionRecorder> recorder_;
+};
+
+int main(int argc, char** argv) { return runDriver<ParticleWallImpact>(argc, argv); }

@@ -1,0 +1,20 @@
+#pragma once
+// The energy bookkeeping of a run: what the particles hold, what the contacts store, what has
+// been dissipated and what the walls have put in.
+
+namespace dpm {
+
+struct EnergyBudget {
+  double translational = 0.0;
+  double rotational = 0.0;
+  double gravitational = 0.0;  // -sum m g.x
+  double elastic = 0.0;        // normal and tangential springs, adhesion potential
+  double dissipated = 0.0;     // so far, by damping, sliding and rolling
+  double wallWork = 0.0;       // so far, by moving walls on the particles
+
+  double mechanical() const { return translational + rotational + gravitational + elastic; }
+  // Conserved quantity: mechanical energy plus what was dissipated, minus what walls put in.
+  double balance() const { return mechanical() + dissipated - wallWork; }
+};
+
+}  // namespace dpm

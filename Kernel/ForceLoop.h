@@ -1,0 +1,185 @@
+#pragma once
+// The per-contact loops, instantiated once per composed contact law. Forces on a particle are
+// always summed in the same order: contributions of lower slots first (ascending), then its own
+// pairs (partners ascending), then walls in the order they were added.
+#include <algorithm>
+#include <cmath>
+
+#include "Kernel/NeighbourList.h"
+#include "Kernel/WallContacts.h"
+#include "Species/ContactLaw.h"
+
+namespace dpm {
+
+struct ForceTally {
+  double maxOverlapRatio = 0.0;  // largest overlap over the smaller diameter of its pair
+  double wallWork = 0.0;         // work done by the walls on the particles during the step
+};
+
+namespace detail {
+inline void noteOverlap(double overlap, double smallerRadius, ForceTally& tally) {
+  if (overlap > tally.maxOverlapRatio * 2.0 * smallerRadius) tally.maxOverlapRatio = overlap / (2.0 * smallerRadius);
+}
+template <class Law>
+inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCandidate& c) {
+  const std::uint32_t i = c.particle;
+  ContactGeometry g;
+  g.normal = c.normal;
+  g.overlap = c.overlap;
+  g.effectiveRadius = p.radius[i];
+  const Vec3 vrel = p.velocity[i] - c.wallVelocity;
+  g.overlapRate = -vrel.dot(g.normal);
+  g.armI = p.radius[i] - 0.5 * c.overlap;
+  g.armJ = 0.0;
+  if constexpr (Law::sliding) g.contactVelocity = vrel - g.armI * p.angularVelocity[i].cross(g.normal);
+  if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - c.wallSpin;
+  return g;
+}
+}  // namespace detail
+
+// Pair forces over slots [first, last); with first = 0, last = n this is the whole serial pass.
+template <class Law>
+void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box, double dt,
+                   double* dissipation, ForceTally& tally) {
+  const std::size_t n = p.size();
+  const std::size_t ns = table.size();
+  const PairParameters* pairs = table.pairData();
+  Vec3* sliding = Law::sliding ? nl.slidingSpring.data() : nullptr;
+  Vec3* rolling = Law::rolling ? nl.rollingSpring.data() : nullptr;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.angularVelocity[i];
+    const double ri = p.radius[i];
+    const PairParameters* row = pairs + p.species[i] * ns;
+    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    double di = 0.0;
+    for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      const PairParameters& pp = row[p.species[j]];
+      const double rj = p.radius[j];
+      const double sumR = ri + rj;
+      const double reff = ri * rj / sumR;
+      const Vec3 r = xi - p.position[j] - box.shift(nl.image[k]);
+      const double d2 = r.squaredNorm();
+      const double reach = sumR + Law::range(pp, reff);
+      Vec3* sk = Law::sliding ? sliding + k : nullptr;
+      Vec3* rk = Law::rolling ? rolling + k : nullptr;
+      if (d2 >= reach * reach) {
+        if constexpr (Law::torques) di += Law::release(pp, sk, rk);
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      ContactGeometry g;
+      g.normal = r / d;
+      g.overlap = sumR - d;
+      g.effectiveRadius = reff;
+      const Vec3 vrel = vi - p.velocity[j];
+      g.overlapRate = -vrel.dot(g.normal);
+      g.armI = ri - 0.5 * g.overlap;
+      g.armJ = rj - 0.5 * g.overlap;
+      if constexpr (Law::sliding)
+        g.contactVelocity = vrel - (g.armI * wi + g.armJ * p.angularVelocity[j]).cross(g.normal);
+      if constexpr (Law::rolling) g.relativeSpin = wi - p.angularVelocity[j];
+      ContactResponse resp;
+      Law::respond(pp, g, dt, sk, rk, resp);
+      fi += resp.force;
+      p.force[j] -= resp.force;
+      if constexpr (Law::torques) {
+        ti += resp.torqueI;
+        p.torque[j] += resp.torqueJ;
+      }
+      di += resp.dissipated;
+      detail::noteOverlap(g.overlap, std::min(ri, rj), tally);
+    }
+    p.force[i] += fi;
+    if constexpr (Law::torques) p.torque[i] += ti;
+    dissipation[i] += di;
+  }
+}
+
+// Largest interaction range of any particle against a wall of species `wallSpecies`.
+template <class Law>
+double wallRange(const ParticleStore& p, const SpeciesTable& table, std::uint32_t wallSpecies) {
+  double range = 0.0;
+  if constexpr (Law::adhesion)
+    for (std::size_t i = 0; i < p.size(); ++i)
+      range = std::max(range, Law::range(table.pair(p.species[i], wallSpecies), p.radius[i]));
+  return range;
+}
+
+template <class Law>
+void addWallForces(ParticleStore& p, const Wall& wall, WallContacts& wc, const SpeciesTable& table, double dt,
+                   double* dissipation, ForceTally& tally) {
+  wc.candidates.clear();
+  wall.findContacts(p, wallRange<Law>(p, table, wall.species), wc.candidates);
+  wc.nextParticle.clear();
+  wc.nextSliding.clear();
+  wc.nextRolling.clear();
+  std::size_t old = 0;
+  auto releaseOld = [&](std::size_t k) {
+    const std::uint32_t i = wc.particle[k];
+    dissipation[i] += Law::release(table.pair(p.species[i], wall.species), Law::sliding ? &wc.sliding[k] : nullptr,
+                                   Law::rolling ? &wc.rolling[k] : nullptr);
+  };
+  for (const WallContactCandidate& c : wc.candidates) {
+    const std::uint32_t i = c.particle;
+    const PairParameters& pp = table.pair(p.species[i], wall.species);
+    if (c.overlap <= -Law::range(pp, p.radius[i]) || (!Law::adhesion && c.overlap <= 0.0)) continue;
+    for (; old < wc.particle.size() && wc.particle[old] < i; ++old) releaseOld(old);
+    Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
+    if (old < wc.particle.size() && wc.particle[old] == i) {
+      if constexpr (Law::sliding) sliding = wc.sliding[old];
+      if constexpr (Law::rolling) rolling = wc.rolling[old];
+      ++old;
+    }
+    const ContactGeometry g = detail::wallGeometry<Law>(p, c);
+    ContactResponse resp;
+    Law::respond(pp, g, dt, &sliding, &rolling, resp);
+    p.force[i] += resp.force;
+    if constexpr (Law::torques) p.torque[i] += resp.torqueI;
+    dissipation[i] += resp.dissipated;
+    tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
+    detail::noteOverlap(g.overlap, p.radius[i], tally);
+    wc.nextParticle.push_back(i);
+    if constexpr (Law::sliding) wc.nextSliding.push_back(sliding);
+    if constexpr (Law::rolling) wc.nextRolling.push_back(rolling);
+  }
+  for (; old < wc.particle.size(); ++old) releaseOld(old);
+  wc.particle.swap(wc.nextParticle);
+  wc.sliding.swap(wc.nextSliding);
+  wc.rolling.swap(wc.nextRolling);
+}
+
+// Energy stored in all contacts now: normal springs, adhesion potentials, tangential springs.
+template <class Law>
+double storedContactEnergy(const ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table,
+                           const PeriodicBox& box, const std::vector<const Wall*>& walls,
+                           std::vector<WallContacts>& wallContacts) {
+  double e = 0.0;
+  const Vec3 zero = Vec3::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const std::uint32_t j = nl.partner[k];
+      const PairParameters& pp = table.pair(p.species[i], p.species[j]);
+      const double sumR = p.radius[i] + p.radius[j];
+      const double overlap = sumR - (p.position[i] - p.position[j] - box.shift(nl.image[k])).norm();
+      e += Law::storedEnergy(pp, overlap, p.radius[i] * p.radius[j] / sumR,
+                             Law::sliding ? &nl.slidingSpring[k] : &zero, Law::rolling ? &nl.rollingSpring[k] : &zero);
+    }
+  std::vector<WallContactCandidate> found;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    found.clear();
+    walls[w]->findContacts(p, wallRange<Law>(p, table, walls[w]->species), found);
+    const WallContacts& wc = wallContacts[w];
+    std::size_t k = 0;
+    for (const auto& c : found) {
+      while (k < wc.particle.size() && wc.particle[k] < c.particle) ++k;
+      const bool hasHistory = k < wc.particle.size() && wc.particle[k] == c.particle;
+      e += Law::storedEnergy(table.pair(p.species[c.particle], walls[w]->species), c.overlap, p.radius[c.particle],
+                             Law::sliding && hasHistory ? &wc.sliding[k] : &zero,
+                             Law::rolling && hasHistory ? &wc.rolling[k] : &zero);
+    }
+  }
+  return e;
+}
+
+}  // namespace dpm

@@ -1,0 +1,219 @@
+#include "Kernel/NeighbourList.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace dpm {
+
+namespace {
+constexpr std::uint32_t removed = std::numeric_limits<std::uint32_t>::max();
+const char* axisName(int a) { return a == 0 ? "x" : (a == 1 ? "y" : "z"); }
+}  // namespace
+
+void NeighbourList::configure(bool slidingHistory, bool rollingHistory) {
+  sliding_ = slidingHistory;
+  rolling_ = rollingHistory;
+  if (!sliding_) slidingSpring.clear();
+  if (!rolling_) rollingSpring.clear();
+}
+
+bool NeighbourList::needsRebuild(const ParticleStore& p) const {
+  if (reference_.size() != p.size()) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if ((p.position[i] - reference_[i]).squaredNorm() > limit2) return true;
+  return false;
+}
+
+void NeighbourList::binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize) {
+  const std::size_t n = p.size();
+  double lo[3], extent[3];
+  for (int a = 0; a < 3; ++a) {
+    if (box.periodic(a)) {
+      lo[a] = box.lo(a);
+      extent[a] = box.length(a);
+    } else {
+      double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+      for (const auto& x : p.position) {
+        mn = std::min(mn, x[a]);
+        mx = std::max(mx, x[a]);
+      }
+      lo[a] = n ? mn : 0.0;
+      extent[a] = n ? mx - mn : 0.0;
+    }
+  }
+  // Cells no smaller than the cutoff; grow them if a sparse, spread-out scene would need too many.
+  const double maxCells = 4.0 * double(n) + 64.0;
+  for (;;) {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      cells_[a] = std::max(1, int(std::floor(extent[a] / cellSize)));
+      total *= cells_[a];
+    }
+    if (total <= maxCells) break;
+    cellSize *= 1.26;
+  }
+  for (int a = 0; a < 3; ++a) {
+    cellLo_[a] = lo[a];
+    cellWidth_[a] = extent[a] > 0.0 ? extent[a] / cells_[a] : cellSize;
+  }
+  const std::size_t cellCount = std::size_t(cells_[0]) * cells_[1] * cells_[2];
+  cellStart_.assign(cellCount + 1, 0);
+  cellOf_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    int c[3];
+    for (int a = 0; a < 3; ++a)
+      c[a] = std::clamp(int(std::floor((p.position[i][a] - cellLo_[a]) / cellWidth_[a])), 0, cells_[a] - 1);
+    cellOf_[i] = std::uint32_t(c[0] + cells_[0] * (c[1] + cells_[1] * c[2]));
+    ++cellStart_[cellOf_[i] + 1];
+  }
+  for (std::size_t c = 0; c < cellCount; ++c) cellStart_[c + 1] += cellStart_[c];
+  cellMembers_.resize(n);
+  std::vector<std::uint32_t>& fill = carriedOrder_;  // reused scratch
+  fill.assign(cellStart_.begin(), cellStart_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) cellMembers_[fill[cellOf_[i]]++] = std::uint32_t(i);
+}
+
+void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double range,
+                          const std::vector<std::uint32_t>* newToOld) {
+  const std::size_t n = p.size();
+  const std::size_t oldCount = start.empty() ? 0 : start.size() - 1;
+  oldStart_.swap(start);
+  oldPartner_.swap(partner);
+  oldSliding_.swap(slidingSpring);
+  oldRolling_.swap(rollingSpring);
+
+  cutoffMargin_ = range + skin_;
+  double maxRadius = 0.0;
+  for (double r : p.radius) maxRadius = std::max(maxRadius, r);
+  const double cellSize = std::max(2.0 * maxRadius + cutoffMargin_, 1e-300);
+  for (int a = 0; a < 3; ++a)
+    if (box.periodic(a) && box.length(a) < 2.0 * cellSize) {
+      std::ostringstream msg;
+      msg << "periodic length along " << axisName(a) << " (" << box.length(a)
+          << " m) must be at least twice the interaction cutoff 2 R_max + range + skin (" << cellSize << " m)";
+      throw std::runtime_error(msg.str());
+    }
+  binParticles(p, box, cellSize);
+
+  start.assign(n + 1, 0);
+  partner.clear();
+  image.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const int ci[3] = {int(cellOf_[i] % cells_[0]), int(cellOf_[i] / cells_[0] % cells_[1]),
+                       int(cellOf_[i] / cells_[0] / cells_[1])};
+    candidates_.clear();
+    candidateImages_.clear();
+    for (int oz = -1; oz <= 1; ++oz)
+      for (int oy = -1; oy <= 1; ++oy)
+        for (int ox = -1; ox <= 1; ++ox) {
+          const int o[3] = {ox, oy, oz};
+          int c[3], s[3];
+          bool inside = true;
+          for (int a = 0; a < 3 && inside; ++a) {
+            c[a] = ci[a] + o[a];
+            s[a] = 0;
+            if (box.periodic(a)) {
+              if (c[a] < 0) c[a] += cells_[a], s[a] = -1;
+              else if (c[a] >= cells_[a]) c[a] -= cells_[a], s[a] = 1;
+            } else if (c[a] < 0 || c[a] >= cells_[a]) {
+              inside = false;
+            } else if (cells_[a] == 1 && o[a] != 0) {
+              inside = false;
+            }
+          }
+          if (!inside) continue;
+          const std::uint8_t code = PeriodicBox::code(s[0], s[1], s[2]);
+          const Vec3& shift = box.shift(code);
+          const std::uint32_t cell = std::uint32_t(c[0] + cells_[0] * (c[1] + cells_[1] * c[2]));
+          for (std::uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+            const std::uint32_t j = cellMembers_[k];
+            if (j <= i) continue;
+            const double reach = p.radius[i] + p.radius[j] + cutoffMargin_;
+            if ((p.position[i] - p.position[j] - shift).squaredNorm() < reach * reach) {
+              candidates_.push_back(j);
+              candidateImages_.push_back(code);
+            }
+          }
+        }
+    // partners ascending: the list, and so every force sum, is independent of the cell layout
+    for (std::size_t a = 1; a < candidates_.size(); ++a)
+      for (std::size_t b = a; b > 0 && candidates_[b - 1] > candidates_[b]; --b) {
+        std::swap(candidates_[b - 1], candidates_[b]);
+        std::swap(candidateImages_[b - 1], candidateImages_[b]);
+      }
+    partner.insert(partner.end(), candidates_.begin(), candidates_.end());
+    image.insert(image.end(), candidateImages_.begin(), candidateImages_.end());
+    start[i + 1] = std::uint32_t(partner.size());
+  }
+  if (sliding_) slidingSpring.assign(partner.size(), Vec3::Zero());
+  if (rolling_) rollingSpring.assign(partner.size(), Vec3::Zero());
+  carryHistory(oldCount, newToOld);
+  reference_ = p.position;
+  ++builds_;
+}
+
+void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld) {
+  if ((!sliding_ && !rolling_) || oldCount == 0 || oldPartner_.empty()) return;
+  const std::size_t n = start.size() - 1;
+  oldToNew_.assign(oldCount, removed);
+  if (newToOld) {
+    for (std::size_t k = 0; k < newToOld->size(); ++k) oldToNew_[(*newToOld)[k]] = std::uint32_t(k);
+  } else {
+    for (std::size_t k = 0; k < std::min(oldCount, n); ++k) oldToNew_[k] = std::uint32_t(k);
+  }
+  const bool hadSliding = oldSliding_.size() == oldPartner_.size();
+  const bool hadRolling = oldRolling_.size() == oldPartner_.size();
+  auto carries = [&](std::size_t k) {
+    return (hadSliding && !oldSliding_[k].isZero(0.0)) || (hadRolling && !oldRolling_[k].isZero(0.0));
+  };
+  // bucket the surviving histories by their new lower slot
+  carriedStart_.assign(n + 1, 0);
+  for (std::size_t a = 0; a < oldCount; ++a)
+    for (std::uint32_t k = oldStart_[a]; k < oldStart_[a + 1]; ++k) {
+      const std::uint32_t na = oldToNew_[a], nb = oldToNew_[oldPartner_[k]];
+      if (na == removed || nb == removed || !carries(k)) continue;
+      ++carriedStart_[std::min(na, nb) + 1];
+    }
+  for (std::size_t i = 0; i < n; ++i) carriedStart_[i + 1] += carriedStart_[i];
+  const std::size_t carried = carriedStart_[n];
+  carriedPartner_.resize(carried);
+  carriedSliding_.resize(sliding_ ? carried : 0);
+  carriedRolling_.resize(rolling_ ? carried : 0);
+  carriedOrder_.assign(carriedStart_.begin(), carriedStart_.end() - 1);
+  for (std::size_t a = 0; a < oldCount; ++a)
+    for (std::uint32_t k = oldStart_[a]; k < oldStart_[a + 1]; ++k) {
+      const std::uint32_t na = oldToNew_[a], nb = oldToNew_[oldPartner_[k]];
+      if (na == removed || nb == removed || !carries(k)) continue;
+      const bool flipped = na > nb;
+      const std::uint32_t slot = carriedOrder_[std::min(na, nb)]++;
+      carriedPartner_[slot] = std::max(na, nb);
+      // the normal reverses when i and j swap: the sliding spring changes sign, the rolling one not
+      if (sliding_) carriedSliding_[slot] = hadSliding ? (flipped ? Vec3(-oldSliding_[k]) : oldSliding_[k]) : Vec3::Zero();
+      if (rolling_) carriedRolling_[slot] = hadRolling ? oldRolling_[k] : Vec3::Zero();
+    }
+  // merge each bucket (sorted by partner) into the new list (sorted by partner)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t b0 = carriedStart_[i], b1 = carriedStart_[i + 1];
+    for (std::uint32_t a = b0 + 1; a < b1; ++a)
+      for (std::uint32_t b = a; b > b0 && carriedPartner_[b - 1] > carriedPartner_[b]; --b) {
+        std::swap(carriedPartner_[b - 1], carriedPartner_[b]);
+        if (sliding_) std::swap(carriedSliding_[b - 1], carriedSliding_[b]);
+        if (rolling_) std::swap(carriedRolling_[b - 1], carriedRolling_[b]);
+      }
+    std::uint32_t c = b0;
+    for (std::uint32_t k = start[i]; k < start[i + 1] && c < b1; ++k) {
+      while (c < b1 && carriedPartner_[c] < partner[k]) ++c;
+      if (c < b1 && carriedPartner_[c] == partner[k]) {
+        if (sliding_) slidingSpring[k] = carriedSliding_[c];
+        if (rolling_) rollingSpring[k] = carriedRolling_[c];
+        ++c;
+      }
+    }
+  }
+}
+
+}  // namespace dpm

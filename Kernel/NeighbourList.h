@@ -1,0 +1,65 @@
+#pragma once
+// Verlet neighbour list built from a cell grid, with a skin: every pair closer than
+// R_i + R_j + range + skin is listed once (under the lower slot, partners ascending), and the list
+// is rebuilt only when some particle has moved more than half the skin. The sliding and rolling
+// springs of each listed pair live beside it and are carried over at each rebuild; a pair that
+// drops out loses its history.
+#include <cstdint>
+#include <vector>
+
+#include "Kernel/ParticleStore.h"
+#include "Kernel/PeriodicBox.h"
+
+namespace dpm {
+
+class NeighbourList {
+ public:
+  // Which springs exist (an effect not in use has no storage).
+  void configure(bool slidingHistory, bool rollingHistory);
+  void setSkin(double skin) { skin_ = skin; }
+  double skin() const { return skin_; }
+
+  // True once a particle has moved more than half the skin since the last build.
+  bool needsRebuild(const ParticleStore& p) const;
+
+  // Builds the list for the particles now in `p`. When slots changed since the last build,
+  // newToOld[newSlot] gives the old slot of each particle kept (others were removed).
+  // `range` is the largest separation beyond contact at which any pair still interacts.
+  void build(const ParticleStore& p, const PeriodicBox& box, double range,
+             const std::vector<std::uint32_t>* newToOld = nullptr);
+
+  std::size_t pairs() const { return partner.size(); }
+  std::size_t builds() const { return builds_; }
+  double cutoffMargin() const { return cutoffMargin_; }
+
+  std::vector<std::uint32_t> start;    // pairs of slot i: [start[i], start[i+1])
+  std::vector<std::uint32_t> partner;  // slot j > i
+  std::vector<std::uint8_t> image;     // periodic image code of the partner
+  std::vector<Vec3> slidingSpring;     // empty unless sliding friction is in use
+  std::vector<Vec3> rollingSpring;     // empty unless rolling friction is in use
+
+ private:
+  void binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize);
+  void carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld);
+
+  bool sliding_ = false, rolling_ = false;
+  double skin_ = 0.0;
+  double cutoffMargin_ = 0.0;
+  std::size_t builds_ = 0;
+  std::vector<Vec3> reference_;  // positions at the last build
+
+  // cell grid
+  int cells_[3] = {1, 1, 1};
+  double cellLo_[3] = {0, 0, 0}, cellWidth_[3] = {1, 1, 1};
+  std::vector<std::uint32_t> cellStart_, cellMembers_, cellOf_;
+
+  // scratch kept between builds (no allocation once sizes settle)
+  std::vector<std::uint32_t> oldStart_, oldPartner_;
+  std::vector<Vec3> oldSliding_, oldRolling_;
+  std::vector<std::uint32_t> candidates_;
+  std::vector<std::uint8_t> candidateImages_;
+  std::vector<std::uint32_t> oldToNew_, carriedStart_, carriedPartner_, carriedOrder_;
+  std::vector<Vec3> carriedSliding_, carriedRolling_;
+};
+
+}  // namespace dpm

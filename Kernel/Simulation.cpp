@@ -1,0 +1,318 @@
+#include "Kernel/Simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "Kernel/AtomicFile.h"
+#include "Kernel/ForceLoop.h"
+#include "Kernel/Hdf5Writer.h"
+
+namespace dpm {
+
+Simulation::Simulation(std::string driverName) : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_) {}
+
+Simulation::~Simulation() = default;
+
+void Simulation::addKernelOptions(Options& o) {
+  o.add("out", outputDirectory_, "output folder (created if missing)");
+  o.add("time-max", timeMax_, "s", "simulated time at which the run stops", Range::above(0.0));
+  o.add("time-step", timeStepOption_, "s", "time step; 0: use --time-step-ratio", Range::atLeast(0.0));
+  o.add("time-step-ratio", timeStepRatio_, "-",
+        "time step as a fraction of the shortest collision time (pair of the smallest particles)",
+        {0.0, 1.0, true, false});
+  o.add("skin-ratio", skinRatio_, "-", "neighbour-list skin as a fraction of the smallest particle diameter",
+        {0.0, 10.0, true, false});
+  o.add("snapshot-interval", snapshotInterval_, "s", "time between particle snapshots in the HDF5 file; "
+        "0: first and last only", Range::atLeast(0.0));
+  o.add("energy-interval", energyInterval_, "s", "time between energy samples; 0: time-max/200",
+        Range::atLeast(0.0));
+  o.add("seed", seed_, "seed of the random number generator", Range::atLeast(0.0));
+  o.add("threads", threads_, "number of threads (results are identical for any number)", Range::between(1, 256));
+  o.addSwitch("force", force_, "run even if the time step exceeds the stability limit");
+  o.addSwitch("quiet", quiet_, "no progress line");
+}
+
+bool Simulation::configure(int argc, const char* const* argv) {
+  options_ = std::make_unique<Options>(driverName_ + " options (SI units)");
+  addKernelOptions(*options_);
+  addOptions(*options_);
+  if (!options_->parse(argc, argv)) return false;
+  random_.seed(std::uint64_t(seed_));
+  return true;
+}
+
+int Simulation::run(int argc, const char* const* argv) {
+  try {
+    if (!configure(argc, argv)) return 0;
+    solve();
+    return 0;
+  } catch (const OptionError& e) {
+    std::cerr << driverName_ << ": error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << driverName_ << ": run failed: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+void Simulation::setRadiiForTimeStep(double smallest, double median, double largest) {
+  radiiForTimeStep_[0] = smallest;
+  radiiForTimeStep_[1] = median;
+  radiiForTimeStep_[2] = largest;
+}
+
+void Simulation::resolveTimeStep() {
+  if (!particles_.empty()) {
+    std::vector<double> r = particles_.radius;
+    std::sort(r.begin(), r.end());
+    setRadiiForTimeStep(r.front(), r[r.size() / 2], r.back());
+  }
+  const double rmin = radiiForTimeStep_[0], rmax = radiiForTimeStep_[2];
+  if (!(rmin > 0.0)) throw OptionError("option --time-step: the scene starts without particles, so set it");
+  double shortest = std::numeric_limits<double>::infinity(), stable = shortest;
+  for (std::size_t a = 0; a < species_.size(); ++a)
+    for (std::size_t b = 0; b < species_.size(); ++b) {
+      const SpeciesParameters& s = species_.mixed(a, b);
+      for (double rj : {rmin, 0.0}) {
+        const OscillatorProperties o = normalCollision(s, rmin, rj);
+        shortest = std::min(shortest, o.overdamped ? o.undampedHalfPeriod : o.collisionTime);
+      }
+      for (double rj : {rmin, rmax, 0.0}) stable = std::min(stable, stableTimeStep(s, rmin, rj));
+    }
+  const bool direct = timeStepOption_ > 0.0;
+  timeStep_ = direct ? timeStepOption_ : timeStepRatio_ * shortest;
+  summary_.set("collision_time_shortest", shortest);
+  summary_.set("time_step_stability_limit", stable);
+  if (timeStep_ > stable && !force_) {
+    std::ostringstream msg;
+    msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step " << timeStep_
+        << " s exceeds the stability limit " << stable << " s of the smallest particles (ratio "
+        << stable / shortest << " of the shortest collision time " << shortest
+        << " s); choose a smaller step, or --force to run anyway";
+    throw OptionError(msg.str());
+  }
+}
+
+void Simulation::prepareOutput() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(outputDirectory_, ec);
+  if (ec) throw OptionError("option --out: cannot create folder '" + outputDirectory_ + "': " + ec.message());
+  try {
+    output_ = std::make_unique<Hdf5Writer>(outputDirectory_ + "/run.h5");
+  } catch (const std::exception& e) {
+    throw OptionError("option --out: cannot write into '" + outputDirectory_ + "': " + e.what());
+  }
+  output_->setAttribute("/", "driver", driverName_);
+  const JsonObject values = options_ ? options_->values() : JsonObject();
+  for (const auto& [key, text] : values.entries()) output_->setAttribute("/parameters", key, text);
+}
+
+void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
+  box_.wrap(particles_);
+  double range = 0.0;
+  if (adhesion_) {
+    double rmax = 0.0;
+    for (double r : particles_.radius) rmax = std::max(rmax, r);
+    for (std::size_t a = 0; a < species_.size(); ++a)
+      for (std::size_t b = 0; b < species_.size(); ++b)
+        range = std::max(range, ReversibleAdhesion::range(species_.pair(a, b), 0.5 * rmax));
+  }
+  neighbours_.build(particles_, box_, range, newToOld);
+  dissipation_.resize(particles_.size(), 0.0);
+  structureChanged_ = false;
+}
+
+void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
+  if (slots.empty()) return;
+  const std::size_t n = particles_.size();
+  std::vector<bool> gone(n, false);
+  for (std::uint32_t s : slots) gone[s] = true;
+  std::vector<std::uint32_t> newToOld, oldToNew(n, std::numeric_limits<std::uint32_t>::max());
+  std::vector<double> kept;
+  for (std::uint32_t i = 0; i < n; ++i) {
+    if (gone[i]) {
+      dissipationOfRemoved_ += dissipation_[i];
+      continue;
+    }
+    oldToNew[i] = std::uint32_t(newToOld.size());
+    newToOld.push_back(i);
+    kept.push_back(dissipation_[i]);
+  }
+  particles_.permute(newToOld);
+  dissipation_.swap(kept);
+  for (auto& wc : wallContacts_) wc.remap(oldToNew);
+  rebuildNeighbours(&newToOld);
+}
+
+void Simulation::computeForces() {
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    particles_.force[i] = particles_.mass[i] * gravity_;
+    particles_.torque[i].setZero();
+  }
+  ForceTally tally;
+  tally.maxOverlapRatio = maxOverlapRatio_;
+  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
+    using Law = decltype(law);
+    addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally);
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      addWallForces<Law>(particles_, *walls_[w], wallContacts_[w], species_, timeStep_, dissipation_.data(), tally);
+  });
+  maxOverlapRatio_ = tally.maxOverlapRatio;
+  wallWork_ += tally.wallWork;
+}
+
+void Simulation::step() {
+  const double dt = timeStep_;
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    particles_.velocity[i] += (0.5 * dt * particles_.inverseMass[i]) * particles_.force[i];
+    particles_.angularVelocity[i] += (0.5 * dt * particles_.inverseInertia[i]) * particles_.torque[i];
+    particles_.position[i] += dt * particles_.velocity[i];
+  }
+  time_ += dt;
+  for (auto& w : walls_) w->moveTo(time_);
+  if (structureChanged_ || neighbours_.needsRebuild(particles_)) rebuildNeighbours();
+  computeForces();
+  for (std::size_t i = 0; i < n; ++i) {
+    particles_.velocity[i] += (0.5 * dt * particles_.inverseMass[i]) * particles_.force[i];
+    particles_.angularVelocity[i] += (0.5 * dt * particles_.inverseInertia[i]) * particles_.torque[i];
+  }
+  ++steps_;
+  particleSteps_ += double(n);
+}
+
+EnergyBudget Simulation::energy() const {
+  EnergyBudget e;
+  const ParticleStore& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    e.translational += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+    e.rotational += 0.5 * p.inertia(i) * p.angularVelocity[i].squaredNorm();
+    e.gravitational -= p.mass[i] * gravity_.dot(p.position[i]);
+  }
+  std::vector<const Wall*> walls;
+  for (const auto& w : walls_) walls.push_back(w.get());
+  auto& wallContacts = const_cast<std::vector<WallContacts>&>(wallContacts_);
+  e.elastic = withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
+    return storedContactEnergy<decltype(law)>(p, neighbours_, species_, box_, walls, wallContacts);
+  });
+  e.dissipated = dissipationOfRemoved_;
+  for (double d : dissipation_) e.dissipated += d;
+  e.wallWork = wallWork_;
+  return e;
+}
+
+void Simulation::writeSnapshot() { output_->writeSnapshot(time_, particles_); }
+
+void Simulation::writeEnergySample() {
+  const EnergyBudget e = energy();
+  output_->appendSeries("energy",
+                        {"time", "translational", "rotational", "gravitational", "elastic", "dissipated", "wall_work",
+                         "balance"},
+                        {time_, e.translational, e.rotational, e.gravitational, e.elastic, e.dissipated, e.wallWork,
+                         e.balance()});
+}
+
+void Simulation::progress(bool force) {
+  if (quiet_) return;
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && now - lastProgress_ < std::chrono::seconds(5)) return;
+  lastProgress_ = now;
+  const double elapsed = std::chrono::duration<double>(now - wallStart_).count();
+  const double rate = elapsed > 0 ? steps_ / elapsed : 0.0;
+  const double left = rate > 0 ? (timeMax_ - time_) / timeStep_ / rate : 0.0;
+  std::cerr << driverName_ << " [" << phase() << "] t = " << std::setprecision(4) << time_ << " s of " << timeMax_
+            << " s, " << particles_.size() << " particles, " << std::setprecision(3) << rate << " steps/s, "
+            << "at most " << std::setprecision(3) << left << " s left\n";
+}
+
+void Simulation::reportPairs(JsonObject& j) const {
+  const SpeciesParameters& s = species_[0];
+  const char* names[3] = {"smallest", "median", "largest"};
+  for (int k = 0; k < 3; ++k) {
+    const double r = radiiForTimeStep_[k];
+    const OscillatorProperties pair = normalCollision(s, r, r), wall = normalCollision(s, r, 0.0);
+    j.set(std::string("collision_time_") + names[k], pair.collisionTime);
+    j.set(std::string("restitution_") + names[k], pair.restitution);
+    j.set(std::string("collision_time_wall_") + names[k], wall.collisionTime);
+    j.set(std::string("restitution_wall_") + names[k], wall.restitution);
+    j.set(std::string("radius_") + names[k], r);
+  }
+}
+
+void Simulation::writeSummary(double wallSeconds) {
+  JsonObject j;
+  j.set("driver", driverName_);
+  j.set("parameters", options_ ? options_->values() : JsonObject());
+  j.set("particles", particles_.size());
+  j.set("steps", steps_);
+  j.set("time_step", timeStep_);
+  j.set("simulated_time", time_);
+  j.set("wall_seconds", wallSeconds);
+  j.set("particle_steps_per_second", wallSeconds > 0 ? particleSteps_ / wallSeconds : 0.0);
+  j.set("threads", threads_);
+  j.set("max_overlap_ratio", maxOverlapRatio_);
+  j.set("neighbour_list_builds", neighbours_.builds());
+  reportPairs(j);
+  const EnergyBudget e = energy();
+  JsonObject energyJson;
+  energyJson.set("translational", e.translational).set("rotational", e.rotational);
+  energyJson.set("gravitational", e.gravitational).set("elastic", e.elastic);
+  energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork);
+  j.set("energy", energyJson);
+  j.merge(summary_);
+  writeFileAtomically(outputDirectory_ + "/summary.json", j.str() + "\n");
+}
+
+void Simulation::solve() {
+  setupInitialConditions();
+  if (species_.size() == 0) throw std::runtime_error("the driver added no species");
+  sliding_ = species_.usesSliding();
+  rolling_ = species_.usesRolling();
+  adhesion_ = species_.usesAdhesion();
+  resolveTimeStep();
+  neighbours_.configure(sliding_, rolling_);
+  neighbours_.setSkin(skinRatio_ * 2.0 * radiiForTimeStep_[0]);
+  prepareOutput();
+  rebuildNeighbours();
+  computeForces();
+  if (energyInterval_ <= 0.0) energyInterval_ = timeMax_ / 200.0;
+  writeSnapshot();
+  writeEnergySample();
+  nextSnapshot_ = snapshotInterval_ > 0 ? snapshotInterval_ : std::numeric_limits<double>::infinity();
+  nextEnergy_ = energyInterval_;
+  wallStart_ = lastProgress_ = std::chrono::steady_clock::now();
+  bool snapshotCurrent = true;
+  while (time_ < timeMax_ - 0.5 * timeStep_ && continueSolve()) {
+    actionsBeforeTimeStep();
+    step();
+    actionsAfterTimeStep();
+    snapshotCurrent = false;
+    if (time_ >= nextSnapshot_ - 0.5 * timeStep_) {
+      writeSnapshot();
+      snapshotCurrent = true;
+      nextSnapshot_ += snapshotInterval_;
+    }
+    if (time_ >= nextEnergy_ - 0.5 * timeStep_) {
+      writeEnergySample();
+      nextEnergy_ += energyInterval_;
+      output_->flush();
+    }
+    progress(false);
+  }
+  const double wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+  if (!snapshotCurrent) writeSnapshot();
+  writeEnergySample();
+  progress(true);
+  actionsAfterSolve();
+  writeSummary(wallSeconds);
+  output_->close();
+}
+
+}  // namespace dpm

@@ -1,0 +1,157 @@
+#pragma once
+// The Kernel: a simulation base class with virtual hooks. A driver derives from it, overrides
+// what its experiment needs, and hands argc/argv to run().
+//
+//   per step: actionsBeforeTimeStep -> kick-drift (velocity Verlet) -> neighbour list (when due)
+//             -> forces (pairs, walls) -> kick -> actionsAfterTimeStep -> output when due
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "Kernel/EnergyBudget.h"
+#include "Kernel/JsonWriter.h"
+#include "Kernel/NeighbourList.h"
+#include "Kernel/Options.h"
+#include "Kernel/ParticleStore.h"
+#include "Kernel/PeriodicBox.h"
+#include "Kernel/WallContacts.h"
+#include "Species/PairParameters.h"
+#include "Walls/Wall.h"
+
+namespace dpm {
+
+class Hdf5Writer;
+
+class Simulation {
+ public:
+  explicit Simulation(std::string driverName);
+  virtual ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Parses the options, runs, writes the output; returns the process exit code
+  // (0 done, 1 run failed, 2 bad input). Errors are reported on stderr.
+  int run(int argc, const char* const* argv);
+  // The two halves of run(), for tests: configure() returns false after --help.
+  bool configure(int argc, const char* const* argv);
+  void solve();
+
+  // --- scene ---------------------------------------------------------------------------------
+  ParticleStore& particles() { return particles_; }
+  const ParticleStore& particles() const { return particles_; }
+  SpeciesTable& species() { return species_; }
+  PeriodicBox& periodicBox() { return box_; }
+  template <class W, class... Args>
+  W& addWall(Args&&... args) {
+    walls_.push_back(std::make_unique<W>(std::forward<Args>(args)...));
+    wallContacts_.emplace_back();
+    return static_cast<W&>(*walls_.back());
+  }
+  const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
+  void setGravity(const Vec3& g) { gravity_ = g; }
+  const Vec3& gravity() const { return gravity_; }
+  // Removes the particles in these slots (their dissipated energy is kept in the budget).
+  void removeParticles(const std::vector<std::uint32_t>& slots);
+  // Call after adding particles during the run, so that the neighbour list takes them in.
+  void particlesAdded() { structureChanged_ = true; }
+
+  // --- time ----------------------------------------------------------------------------------
+  double time() const { return time_; }
+  double timeStep() const { return timeStep_; }
+  double timeMax() const { return timeMax_; }
+  void setTimeMax(double t) { timeMax_ = t; }
+  std::uint64_t steps() const { return steps_; }
+  // Radii from which the time step and the reported pair properties follow when the scene starts
+  // without particles (e.g. they are inserted later from a size distribution).
+  void setRadiiForTimeStep(double smallest, double median, double largest);
+
+  // --- diagnostics ---------------------------------------------------------------------------
+  EnergyBudget energy() const;
+  double maxOverlapRatio() const { return maxOverlapRatio_; }
+  const NeighbourList& neighbourList() const { return neighbours_; }
+  const std::string& outputDirectory() const { return outputDirectory_; }
+  const std::string& driverName() const { return driverName_; }
+  std::mt19937_64& random() { return random_; }
+  // Results the driver adds to summary.json (in actionsAfterSolve, typically).
+  JsonObject& summary() { return summary_; }
+  Hdf5Writer* output() { return output_.get(); }
+  int threads() const { return threads_; }
+  bool quiet() const { return quiet_; }
+
+ protected:
+  // --- hooks (called once per run or once per step, never per particle) ---------------------------
+  virtual void addOptions(Options& /*options*/) {}
+  virtual void setupInitialConditions() {}
+  virtual void actionsBeforeTimeStep() {}
+  virtual void actionsAfterTimeStep() {}
+  virtual bool continueSolve() { return true; }
+  virtual void actionsAfterSolve() {}
+  // Shown in the progress line.
+  virtual std::string phase() const { return "run"; }
+
+ private:
+  void addKernelOptions(Options& o);
+  void resolveTimeStep();
+  void prepareOutput();
+  void rebuildNeighbours(const std::vector<std::uint32_t>* newToOld = nullptr);
+  void computeForces();
+  void step();
+  void writeSnapshot();
+  void writeEnergySample();
+  void writeSummary(double wallSeconds);
+  void progress(bool force);
+  void reportPairs(JsonObject& j) const;
+
+  std::string driverName_;
+  ParticleStore particles_;
+  SpeciesTable species_;
+  PeriodicBox box_;
+  std::vector<std::unique_ptr<Wall>> walls_;
+  std::vector<WallContacts> wallContacts_;
+  NeighbourList neighbours_;
+  Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);
+  bool sliding_ = false, rolling_ = false, adhesion_ = false;
+  bool structureChanged_ = true;
+
+  // options
+  std::unique_ptr<Options> options_;
+  std::string outputDirectory_;
+  double timeMax_ = 1e-3;
+  double timeStepOption_ = 0.0;
+  double timeStepRatio_ = 0.02;
+  double skinRatio_ = 0.1;
+  double snapshotInterval_ = 0.0;
+  double energyInterval_ = 0.0;
+  long long seed_ = 1;
+  int threads_ = 1;
+  bool force_ = false;
+  bool quiet_ = false;
+
+  // state
+  double time_ = 0.0;
+  double timeStep_ = 0.0;
+  std::uint64_t steps_ = 0;
+  double particleSteps_ = 0.0;
+  double maxOverlapRatio_ = 0.0;
+  double wallWork_ = 0.0;
+  std::vector<double> dissipation_;  // per particle slot, accumulated over the run
+  double dissipationOfRemoved_ = 0.0;
+  double radiiForTimeStep_[3] = {0.0, 0.0, 0.0};
+  double nextSnapshot_ = 0.0, nextEnergy_ = 0.0;
+  std::mt19937_64 random_;
+  JsonObject summary_;
+  std::unique_ptr<Hdf5Writer> output_;
+  std::chrono::steady_clock::time_point wallStart_, lastProgress_;
+};
+
+// main() of a driver: return dpm::runDriver<MyDriver>(argc, argv);
+template <class Driver>
+int runDriver(int argc, char** argv) {
+  Driver driver;
+  return driver.run(argc, argv);
+}
+
+}  // namespace dpm

@@ -1,0 +1,34 @@
+#pragma once
+// Linear reversible adhesion (paper, eq. 2): a constant pull f_max = 3/2 pi gamma R_eff while
+// overlapping, falling linearly with stiffness k_adh to zero at overlap -f_max/k_adh.
+#include "Species/ContactGeometry.h"
+#include "Species/PairParameters.h"
+
+namespace dpm {
+
+struct ReversibleAdhesion {
+  static double maximumForce(const PairParameters& p, double effectiveRadius) {
+    return p.adhesionForcePerRadius * effectiveRadius;
+  }
+  // How far apart (negative overlap) the pair still attracts.
+  static double range(const PairParameters& p, double effectiveRadius) {
+    return maximumForce(p, effectiveRadius) / p.adhesionStiffness;
+  }
+  // Adhesive normal force (<= 0, i.e. attractive).
+  static double force(const PairParameters& p, double overlap, double effectiveRadius) {
+    const double fmax = maximumForce(p, effectiveRadius);
+    if (overlap >= 0.0) return -fmax;
+    const double f = -(fmax + p.adhesionStiffness * overlap);
+    return f < 0.0 ? f : 0.0;
+  }
+  // Potential energy, zero at and beyond the range; its derivative is force().
+  static double energy(const PairParameters& p, double overlap, double effectiveRadius) {
+    const double fmax = maximumForce(p, effectiveRadius);
+    const double floor = -0.5 * fmax * fmax / p.adhesionStiffness;
+    if (overlap >= 0.0) return floor - fmax * overlap;
+    if (overlap <= -fmax / p.adhesionStiffness) return 0.0;
+    return floor - fmax * overlap - 0.5 * p.adhesionStiffness * overlap * overlap;
+  }
+};
+
+}  // namespace dpm

@@ -1,0 +1,30 @@
+#pragma once
+// Rolling friction: a virtual spring-dashpot force f_r driven by the rolling velocity
+// 2 R_eff (w_i - w_j) x n, with yield |f_r| <= mu_r |f_n - f_adh|, giving the torque
+// M_r = 2 R_eff n x f_r on i and -M_r on j.
+// The arm is the effective diameter 2 R_eff, as in MercuryDPM, which produced the paper's results,
+// and as the paper's statement mu_r = c/(2R) for a polygon requires; the paper's Methods write R_eff.
+#include "Species/PairParameters.h"
+#include "Species/TangentialSpring.h"
+
+namespace dpm {
+
+struct RollingFriction {
+  static double arm(double effectiveRadius) { return 2.0 * effectiveRadius; }
+
+  static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double dt,
+                    Vec3& spring, ContactResponse& r) {
+    const double a = arm(g.effectiveRadius);
+    const Vec3 rollingVelocity = a * g.relativeSpin.cross(g.normal);
+    const Vec3 f = TangentialSpring::advance(p.rollingStiffness, p.rollingDamping, p.rollingFriction, repulsiveForce,
+                                             g.normal, rollingVelocity, dt, spring, r.dissipated);
+    const Vec3 torque = a * g.normal.cross(f);
+    r.torqueI += torque;
+    r.torqueJ -= torque;
+  }
+  static double energy(const PairParameters& p, const Vec3& spring) {
+    return 0.5 * p.rollingStiffness * spring.squaredNorm();
+  }
+};
+
+}  // namespace dpm

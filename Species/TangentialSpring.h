@@ -1,0 +1,32 @@
+#pragma once
+// The spring-dashpot with Coulomb yield shared by sliding and rolling friction: the spring is
+// carried in the tangent plane, stretched by the relative velocity, and truncated so that
+// |f| <= mu |f_n - f_adh| (Luding 2008).
+#include <cmath>
+
+#include "Species/ContactGeometry.h"
+
+namespace dpm {
+
+struct TangentialSpring {
+  // Advances `spring` by one step of relative (tangential) velocity `velocity`, returns the force
+  // and adds the energy dissipated in this step (work absorbed minus change of stored energy).
+  static Vec3 advance(double stiffness, double damping, double friction, double repulsiveForce, const Vec3& normal,
+                      const Vec3& velocity, double dt, Vec3& spring, double& dissipated) {
+    const double storedBefore = 0.5 * stiffness * spring.squaredNorm();
+    spring -= normal * normal.dot(spring);
+    spring += velocity * dt;
+    Vec3 f = -stiffness * spring - damping * velocity;
+    const double limit = friction * std::abs(repulsiveForce);
+    const double f2 = f.squaredNorm();
+    if (f2 > limit * limit) {
+      f *= limit / std::sqrt(f2);
+      spring = -(f + damping * velocity) / stiffness;
+    }
+    const double storedAfter = 0.5 * stiffness * spring.squaredNorm();
+    dissipated += -f.dot(velocity) * dt - (storedAfter - storedBefore);
+    return f;
+  }
+};
+
+}  // namespace dpm

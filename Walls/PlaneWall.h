@@ -1,0 +1,22 @@
+#pragma once
+// An infinite plane (e.g. the substrate): particles live on the side its normal points to.
+#include "Walls/Wall.h"
+
+namespace dpm {
+
+class PlaneWall : public Wall {
+ public:
+  PlaneWall(const Vec3& normal, const Vec3& point, const Vec3& velocity = Vec3::Zero());
+  void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const override;
+  void moveTo(double t) override { point_ = origin_ + velocity_ * t; }
+  std::string name() const override { return "PlaneWall"; }
+  const Vec3& normal() const { return normal_; }
+  const Vec3& point() const { return point_; }
+  // Signed distance of x from the plane (positive on the particle side).
+  double distance(const Vec3& x) const { return normal_.dot(x - point_); }
+
+ private:
+  Vec3 normal_, origin_, point_, velocity_;
+};
+
+}  // namespace dpm
