@@ -37,63 +37,135 @@ inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCan
 }
 }  // namespace detail
 
-// Pair forces over slots [first, last); with first = 0, last = n this is the whole serial pass.
+// Per-pair results of the threaded pass, gathered afterwards in the serial summation order.
+struct PairForceBuffers {
+  std::vector<Vec3> pairForce, pairTorqueJ;  // per listed pair: on j it is -pairForce, pairTorqueJ
+  std::vector<Vec3> ownForce, ownTorque;     // per particle: the sum over its own pairs
+};
+
+namespace detail {
+// Response of listed pair k = (i, partner[k]); false when the pair does not interact (its springs,
+// if any, are released and their energy added to `dissipated`).
+template <class Law>
+inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairParameters& pp, std::size_t i,
+                         std::uint32_t k, const PeriodicBox& box, double dt, ContactResponse& resp,
+                         double& dissipated, ForceTally& tally) {
+  const std::uint32_t j = nl.partner[k];
+  const double ri = p.radius[i], rj = p.radius[j];
+  const double sumR = ri + rj;
+  const double reff = ri * rj / sumR;
+  const Vec3 r = p.position[i] - p.position[j] - box.shift(nl.image[k]);
+  const double d2 = r.squaredNorm();
+  const double reach = sumR + Law::range(pp, reff);
+  Vec3* sk = Law::sliding ? nl.slidingSpring.data() + k : nullptr;
+  Vec3* rk = Law::rolling ? nl.rollingSpring.data() + k : nullptr;
+  if (d2 >= reach * reach) {
+    if constexpr (Law::torques) dissipated += Law::release(pp, sk, rk);
+    return false;
+  }
+  const double d = std::sqrt(d2);
+  ContactGeometry g;
+  g.normal = r / d;
+  g.overlap = sumR - d;
+  g.effectiveRadius = reff;
+  const Vec3 vrel = p.velocity[i] - p.velocity[j];
+  g.overlapRate = -vrel.dot(g.normal);
+  g.armI = ri - 0.5 * g.overlap;
+  g.armJ = rj - 0.5 * g.overlap;
+  if constexpr (Law::sliding)
+    g.contactVelocity = vrel - (g.armI * p.angularVelocity[i] + g.armJ * p.angularVelocity[j]).cross(g.normal);
+  if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
+  Law::respond(pp, g, dt, sk, rk, resp);
+  dissipated += resp.dissipated;
+  noteOverlap(g.overlap, std::min(ri, rj), tally);
+  return true;
+}
+}  // namespace detail
+
+// Serial pair pass: j's share is added as each pair is met, i's own sum once its pairs are done.
 template <class Law>
 void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box, double dt,
                    double* dissipation, ForceTally& tally) {
-  const std::size_t n = p.size();
   const std::size_t ns = table.size();
   const PairParameters* pairs = table.pairData();
-  Vec3* sliding = Law::sliding ? nl.slidingSpring.data() : nullptr;
-  Vec3* rolling = Law::rolling ? nl.rollingSpring.data() : nullptr;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.angularVelocity[i];
-    const double ri = p.radius[i];
+  for (std::size_t i = 0; i < p.size(); ++i) {
     const PairParameters* row = pairs + p.species[i] * ns;
     Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
     double di = 0.0;
     for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
-      const PairParameters& pp = row[p.species[j]];
-      const double rj = p.radius[j];
-      const double sumR = ri + rj;
-      const double reff = ri * rj / sumR;
-      const Vec3 r = xi - p.position[j] - box.shift(nl.image[k]);
-      const double d2 = r.squaredNorm();
-      const double reach = sumR + Law::range(pp, reff);
-      Vec3* sk = Law::sliding ? sliding + k : nullptr;
-      Vec3* rk = Law::rolling ? rolling + k : nullptr;
-      if (d2 >= reach * reach) {
-        if constexpr (Law::torques) di += Law::release(pp, sk, rk);
-        continue;
-      }
-      const double d = std::sqrt(d2);
-      ContactGeometry g;
-      g.normal = r / d;
-      g.overlap = sumR - d;
-      g.effectiveRadius = reff;
-      const Vec3 vrel = vi - p.velocity[j];
-      g.overlapRate = -vrel.dot(g.normal);
-      g.armI = ri - 0.5 * g.overlap;
-      g.armJ = rj - 0.5 * g.overlap;
-      if constexpr (Law::sliding)
-        g.contactVelocity = vrel - (g.armI * wi + g.armJ * p.angularVelocity[j]).cross(g.normal);
-      if constexpr (Law::rolling) g.relativeSpin = wi - p.angularVelocity[j];
       ContactResponse resp;
-      Law::respond(pp, g, dt, sk, rk, resp);
+      if (!detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, tally)) continue;
       fi += resp.force;
       p.force[j] -= resp.force;
       if constexpr (Law::torques) {
         ti += resp.torqueI;
         p.torque[j] += resp.torqueJ;
       }
-      di += resp.dissipated;
-      detail::noteOverlap(g.overlap, std::min(ri, rj), tally);
     }
     p.force[i] += fi;
     if constexpr (Law::torques) p.torque[i] += ti;
     dissipation[i] += di;
   }
+}
+
+// Threaded pair pass with the serial pass's result to the bit: pairs are evaluated in parallel
+// into per-pair buffers, then every particle sums its shares in the serial order (as partner j,
+// ascending i; then its own sum).
+template <class Law>
+void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
+                           double dt, double* dissipation, ForceTally& tally, PairForceBuffers& b) {
+  const std::size_t n = p.size(), ns = table.size();
+  const PairParameters* pairs = table.pairData();
+  b.pairForce.resize(nl.pairs());
+  b.ownForce.resize(n);
+  if constexpr (Law::torques) {
+    b.pairTorqueJ.resize(nl.pairs());
+    b.ownTorque.resize(n);
+  }
+  double maxRatio = tally.maxOverlapRatio;
+#pragma omp parallel
+  {
+    ForceTally local;
+    local.maxOverlapRatio = tally.maxOverlapRatio;
+#pragma omp for schedule(dynamic, 512)
+    for (std::size_t i = 0; i < n; ++i) {
+      const PairParameters* row = pairs + p.species[i] * ns;
+      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      double di = 0.0;
+      for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+        ContactResponse resp;
+        if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, local)) {
+          fi += resp.force;
+          b.pairForce[k] = resp.force;
+          if constexpr (Law::torques) {
+            ti += resp.torqueI;
+            b.pairTorqueJ[k] = resp.torqueJ;
+          }
+        } else {
+          b.pairForce[k].setZero();
+          if constexpr (Law::torques) b.pairTorqueJ[k].setZero();
+        }
+      }
+      b.ownForce[i] = fi;
+      if constexpr (Law::torques) b.ownTorque[i] = ti;
+      dissipation[i] += di;
+    }
+#pragma omp critical
+    maxRatio = std::max(maxRatio, local.maxOverlapRatio);
+#pragma omp for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+      Vec3 f = p.force[k];
+      for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) f -= b.pairForce[nl.reversePair[r]];
+      p.force[k] = f + b.ownForce[k];
+      if constexpr (Law::torques) {
+        Vec3 t = p.torque[k];
+        for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) t += b.pairTorqueJ[nl.reversePair[r]];
+        p.torque[k] = t + b.ownTorque[k];
+      }
+    }
+  }
+  tally.maxOverlapRatio = maxRatio;
 }
 
 // Largest interaction range of any particle against a wall of species `wallSpecies`.

@@ -152,8 +152,19 @@ void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double
   if (sliding_) slidingSpring.assign(partner.size(), Vec3::Zero());
   if (rolling_) rollingSpring.assign(partner.size(), Vec3::Zero());
   carryHistory(oldCount, newToOld);
+  buildReverse(n);
   reference_ = p.position;
   ++builds_;
+}
+
+void NeighbourList::buildReverse(std::size_t n) {
+  reverseStart.assign(n + 1, 0);
+  for (std::uint32_t j : partner) ++reverseStart[j + 1];
+  for (std::size_t k = 0; k < n; ++k) reverseStart[k + 1] += reverseStart[k];
+  reversePair.resize(partner.size());
+  std::vector<std::uint32_t>& fill = carriedOrder_;
+  fill.assign(reverseStart.begin(), reverseStart.end() - 1);
+  for (std::uint32_t k = 0; k < partner.size(); ++k) reversePair[fill[partner[k]]++] = k;
 }
 
 void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld) {

@@ -37,10 +37,13 @@ class NeighbourList {
   std::vector<std::uint8_t> image;     // periodic image code of the partner
   std::vector<Vec3> slidingSpring;     // empty unless sliding friction is in use
   std::vector<Vec3> rollingSpring;     // empty unless rolling friction is in use
+  // pairs in which slot k is the partner, ascending in the lower slot: [reverseStart[k], reverseStart[k+1])
+  std::vector<std::uint32_t> reverseStart, reversePair;
 
  private:
   void binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize);
   void carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld);
+  void buildReverse(std::size_t n);
 
   bool sliding_ = false, rolling_ = false;
   double skin_ = 0.0;

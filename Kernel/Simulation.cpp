@@ -12,9 +12,13 @@
 #include "Kernel/ForceLoop.h"
 #include "Kernel/Hdf5Writer.h"
 
+#include <omp.h>
+
 namespace dpm {
 
-Simulation::Simulation(std::string driverName) : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_) {}
+Simulation::Simulation(std::string driverName)
+    : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_),
+      pairBuffers_(std::make_unique<PairForceBuffers>()) {}
 
 Simulation::~Simulation() = default;
 
@@ -43,6 +47,7 @@ bool Simulation::configure(int argc, const char* const* argv) {
   addOptions(*options_);
   if (!options_->parse(argc, argv)) return false;
   random_.seed(std::uint64_t(seed_));
+  omp_set_num_threads(threads_);
   return true;
 }
 
@@ -160,7 +165,11 @@ void Simulation::computeForces() {
   tally.maxOverlapRatio = maxOverlapRatio_;
   withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     using Law = decltype(law);
-    addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally);
+    if (threads_ > 1)
+      addPairForcesThreaded<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally,
+                                 *pairBuffers_);
+    else
+      addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       addWallForces<Law>(particles_, *walls_[w], wallContacts_[w], species_, timeStep_, dissipation_.data(), tally);
   });
@@ -171,6 +180,7 @@ void Simulation::computeForces() {
 void Simulation::step() {
   const double dt = timeStep_;
   const std::size_t n = particles_.size();
+#pragma omp parallel for schedule(static) if (threads_ > 1)
   for (std::size_t i = 0; i < n; ++i) {
     particles_.velocity[i] += (0.5 * dt * particles_.inverseMass[i]) * particles_.force[i];
     particles_.angularVelocity[i] += (0.5 * dt * particles_.inverseInertia[i]) * particles_.torque[i];
@@ -180,6 +190,7 @@ void Simulation::step() {
   for (auto& w : walls_) w->moveTo(time_);
   if (structureChanged_ || neighbours_.needsRebuild(particles_)) rebuildNeighbours();
   computeForces();
+#pragma omp parallel for schedule(static) if (threads_ > 1)
   for (std::size_t i = 0; i < n; ++i) {
     particles_.velocity[i] += (0.5 * dt * particles_.inverseMass[i]) * particles_.force[i];
     particles_.angularVelocity[i] += (0.5 * dt * particles_.inverseInertia[i]) * particles_.torque[i];

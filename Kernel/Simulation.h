@@ -24,6 +24,7 @@
 namespace dpm {
 
 class Hdf5Writer;
+struct PairForceBuffers;
 
 class Simulation {
  public:
@@ -144,6 +145,7 @@ class Simulation {
   std::mt19937_64 random_;
   JsonObject summary_;
   std::unique_ptr<Hdf5Writer> output_;
+  std::unique_ptr<PairForceBuffers> pairBuffers_;
   std::chrono::steady_clock::time_point wallStart_, lastProgress_;
 };
 

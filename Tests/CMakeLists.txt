@@ -8,3 +8,19 @@ function(dpm_add_unit_test NAME)
 endfunction()
 
 dpm_add_unit_test(OutputTests OutputTests.cpp)
+
+# Self-tests: a driver run compared with stored reference output (Tests/Reference/NAME.json).
+function(dpm_add_selftest NAME DRIVER)
+  add_test(NAME selftest.${NAME}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_selftest.sh $<TARGET_FILE:${DRIVER}>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/Reference/${NAME}.json ${CMAKE_CURRENT_BINARY_DIR}/selftest/${NAME} ${ARGN})
+endfunction()
+
+dpm_add_selftest(ParticleWallImpactNormal ParticleWallImpact --speed 0.1)
+dpm_add_selftest(ParticleWallImpactOblique ParticleWallImpact --speed 0.1 --angle 40 --spin 2000 --mu-s 0.3 --mu-r 0.05)
+dpm_add_selftest(ParticleWallImpactAdhesive ParticleWallImpact --speed 0.02 --surface-energy 4e-4 --mu-s 0.5)
+dpm_add_selftest(ParticleParticleCollisionUnequal ParticleParticleCollision --radius 28e-6 --radius2 12e-6 --speed 0.2 --angle 20 --mu-s 0.5 --mu-r 0.1)
+dpm_add_selftest(ParticleParticleCollisionTimeRestitution ParticleParticleCollision --collision-time 1e-5 --restitution 0.4 --speed 0.1)
+dpm_add_selftest(SphereOnPlaneSliding SphereOnPlane --speed 0.01 --mu-s 0.3 --time-max 0.02)
+dpm_add_selftest(SphereOnPlaneRollingResistance SphereOnPlane --speed 0.01 --spin 540.5405405405405 --mu-s 0.5 --mu-r 0.05 --time-max 0.05)
+dpm_add_unit_test(ThreadDeterminismTests ThreadDeterminismTests.cpp)
