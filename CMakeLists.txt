@@ -24,7 +24,7 @@ add_subdirectory(Analysis)
 # A new experiment is one .cpp and one line: dpm_add_driver(MyExperiment MyExperiment.cpp)
 function(dpm_add_driver NAME)
   add_executable(${NAME} ${ARGN})
-  target_link_libraries(${NAME} PRIVATE dpm_kernel)
+  target_link_libraries(${NAME} PRIVATE dpm_kernel dpm_analysis)
 endfunction()
 
 add_subdirectory(Drivers)

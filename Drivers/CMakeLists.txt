@@ -1,1 +1,2 @@
 add_subdirectory(SelfTests)
+add_subdirectory(Spreading)

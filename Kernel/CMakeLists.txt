@@ -1,5 +1,8 @@
 add_library(dpm_kernel STATIC
   AtomicFile.cpp
+  DeletionBoundary.cpp
+  InsertionBoundary.cpp
+  ParticleSizeDistribution.cpp
   Hdf5Writer.cpp
   JsonWriter.cpp
   NeighbourList.cpp

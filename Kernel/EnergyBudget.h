@@ -11,10 +11,12 @@ struct EnergyBudget {
   double elastic = 0.0;        // normal and tangential springs, adhesion potential
   double dissipated = 0.0;     // so far, by damping, sliding and rolling
   double wallWork = 0.0;       // so far, by moving walls on the particles
+  double removed = 0.0;        // mechanical energy carried off by deleted particles
 
   double mechanical() const { return translational + rotational + gravitational + elastic; }
-  // Conserved quantity: mechanical energy plus what was dissipated, minus what walls put in.
-  double balance() const { return mechanical() + dissipated - wallWork; }
+  // Conserved quantity: mechanical energy plus what was dissipated or carried off, minus what the
+  // walls put in.
+  double balance() const { return mechanical() + dissipated + removed - wallWork; }
 };
 
 }  // namespace dpm

@@ -39,8 +39,8 @@ inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCan
 
 // Per-pair results of the threaded pass, gathered afterwards in the serial summation order.
 struct PairForceBuffers {
-  std::vector<Vec3> pairForce, pairTorqueJ;  // per listed pair: on j it is -pairForce, pairTorqueJ
-  std::vector<Vec3> ownForce, ownTorque;     // per particle: the sum over its own pairs
+  std::vector<Vec3> pairForce, pairNonConservative, pairTorqueJ;  // per listed pair, as j receives them (negated forces)
+  std::vector<Vec3> ownForce, ownNonConservative, ownTorque;      // per particle: the sum over its own pairs
 };
 
 namespace detail {
@@ -90,7 +90,7 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
   const PairParameters* pairs = table.pairData();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const PairParameters* row = pairs + p.species[i] * ns;
-    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), ti = Vec3::Zero();
     double di = 0.0;
     for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
@@ -98,12 +98,15 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
       if (!detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, tally)) continue;
       fi += resp.force;
       p.force[j] -= resp.force;
+      fnci += resp.nonConservativeForce;
+      p.nonConservativeForce[j] -= resp.nonConservativeForce;
       if constexpr (Law::torques) {
         ti += resp.torqueI;
         p.torque[j] += resp.torqueJ;
       }
     }
     p.force[i] += fi;
+    p.nonConservativeForce[i] += fnci;
     if constexpr (Law::torques) p.torque[i] += ti;
     dissipation[i] += di;
   }
@@ -118,7 +121,9 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
   const std::size_t n = p.size(), ns = table.size();
   const PairParameters* pairs = table.pairData();
   b.pairForce.resize(nl.pairs());
+  b.pairNonConservative.resize(nl.pairs());
   b.ownForce.resize(n);
+  b.ownNonConservative.resize(n);
   if constexpr (Law::torques) {
     b.pairTorqueJ.resize(nl.pairs());
     b.ownTorque.resize(n);
@@ -131,23 +136,27 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
 #pragma omp for schedule(dynamic, 512)
     for (std::size_t i = 0; i < n; ++i) {
       const PairParameters* row = pairs + p.species[i] * ns;
-      Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+      Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), ti = Vec3::Zero();
       double di = 0.0;
       for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
         ContactResponse resp;
         if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, local)) {
           fi += resp.force;
           b.pairForce[k] = resp.force;
+          fnci += resp.nonConservativeForce;
+          b.pairNonConservative[k] = resp.nonConservativeForce;
           if constexpr (Law::torques) {
             ti += resp.torqueI;
             b.pairTorqueJ[k] = resp.torqueJ;
           }
         } else {
           b.pairForce[k].setZero();
+          b.pairNonConservative[k].setZero();
           if constexpr (Law::torques) b.pairTorqueJ[k].setZero();
         }
       }
       b.ownForce[i] = fi;
+      b.ownNonConservative[i] = fnci;
       if constexpr (Law::torques) b.ownTorque[i] = ti;
       dissipation[i] += di;
     }
@@ -158,6 +167,10 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
       Vec3 f = p.force[k];
       for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) f -= b.pairForce[nl.reversePair[r]];
       p.force[k] = f + b.ownForce[k];
+      Vec3 fnc = p.nonConservativeForce[k];
+      for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r)
+        fnc -= b.pairNonConservative[nl.reversePair[r]];
+      p.nonConservativeForce[k] = fnc + b.ownNonConservative[k];
       if constexpr (Law::torques) {
         Vec3 t = p.torque[k];
         for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) t += b.pairTorqueJ[nl.reversePair[r]];
@@ -207,8 +220,11 @@ void addWallForces(ParticleStore& p, const Wall& wall, WallContacts& wc, const S
     ContactResponse resp;
     Law::respond(pp, g, dt, &sliding, &rolling, resp);
     p.force[i] += resp.force;
+    p.nonConservativeForce[i] += resp.nonConservativeForce;
     if constexpr (Law::torques) p.torque[i] += resp.torqueI;
-    dissipation[i] += resp.dissipated;
+    // the kicks book the work on the particle; the wall's side of the contact moves too
+    dissipation[i] += resp.dissipated +
+                      (resp.nonConservativeForce.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
     tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
     detail::noteOverlap(g.overlap, p.radius[i], tally);
     wc.nextParticle.push_back(i);

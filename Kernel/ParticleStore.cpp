@@ -21,6 +21,7 @@ std::size_t ParticleStore::add(const Vec3& x, const Vec3& v, double r, double de
   angularVelocity.push_back(w);
   force.push_back(Vec3::Zero());
   torque.push_back(Vec3::Zero());
+  nonConservativeForce.push_back(Vec3::Zero());
   radius.push_back(r);
   mass.push_back(m);
   inverseMass.push_back(1.0 / m);
@@ -37,6 +38,7 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& newToOld) {
   keepSlots(angularVelocity, newToOld, v3);
   keepSlots(force, newToOld, v3);
   keepSlots(torque, newToOld, v3);
+  keepSlots(nonConservativeForce, newToOld, v3);
   std::vector<double> d;
   keepSlots(radius, newToOld, d);
   keepSlots(mass, newToOld, d);
@@ -58,6 +60,7 @@ void ParticleStore::clear() {
   angularVelocity.clear();
   force.clear();
   torque.clear();
+  nonConservativeForce.clear();
   radius.clear();
   mass.clear();
   inverseMass.clear();

@@ -16,6 +16,7 @@ class ParticleStore {
   std::vector<Vec3> angularVelocity;
   std::vector<Vec3> force;
   std::vector<Vec3> torque;
+  std::vector<Vec3> nonConservativeForce;  // dashpot and friction part of `force` (energy bookkeeping)
   std::vector<double> radius;
   std::vector<double> mass;
   std::vector<double> inverseMass;

@@ -69,13 +69,16 @@ void Simulation::setRadiiForTimeStep(double smallest, double median, double larg
   radiiForTimeStep_[0] = smallest;
   radiiForTimeStep_[1] = median;
   radiiForTimeStep_[2] = largest;
+  radiiGiven_ = true;
 }
 
 void Simulation::resolveTimeStep() {
-  if (!particles_.empty()) {
+  if (!radiiGiven_ && !particles_.empty()) {
     std::vector<double> r = particles_.radius;
     std::sort(r.begin(), r.end());
-    setRadiiForTimeStep(r.front(), r[r.size() / 2], r.back());
+    radiiForTimeStep_[0] = r.front();
+    radiiForTimeStep_[1] = r[r.size() / 2];
+    radiiForTimeStep_[2] = r.back();
   }
   const double rmin = radiiForTimeStep_[0], rmax = radiiForTimeStep_[2];
   if (!(rmin > 0.0)) throw OptionError("option --time-step: the scene starts without particles, so set it");
@@ -135,6 +138,7 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
 
 void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
   if (slots.empty()) return;
+  const double before = energy().mechanical();
   const std::size_t n = particles_.size();
   std::vector<bool> gone(n, false);
   for (std::uint32_t s : slots) gone[s] = true;
@@ -153,12 +157,14 @@ void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
   dissipation_.swap(kept);
   for (auto& wc : wallContacts_) wc.remap(oldToNew);
   rebuildNeighbours(&newToOld);
+  energyOfRemoved_ += before - energy().mechanical();
 }
 
 void Simulation::computeForces() {
   const std::size_t n = particles_.size();
   for (std::size_t i = 0; i < n; ++i) {
     particles_.force[i] = particles_.mass[i] * gravity_;
+    particles_.nonConservativeForce[i].setZero();
     particles_.torque[i].setZero();
   }
   ForceTally tally;
@@ -177,13 +183,22 @@ void Simulation::computeForces() {
   wallWork_ += tally.wallWork;
 }
 
+void Simulation::kick(std::size_t i, double halfStep) {
+  ParticleStore& p = particles_;
+  const Vec3 v0 = p.velocity[i], w0 = p.angularVelocity[i];
+  p.velocity[i] += (halfStep * p.inverseMass[i]) * p.force[i];
+  p.angularVelocity[i] += (halfStep * p.inverseInertia[i]) * p.torque[i];
+  // work of the dashpot and friction forces and of the torques, as the kick changes the kinetic energy
+  dissipation_[i] -= 0.5 * halfStep *
+                     (p.nonConservativeForce[i].dot(v0 + p.velocity[i]) + p.torque[i].dot(w0 + p.angularVelocity[i]));
+}
+
 void Simulation::step() {
   const double dt = timeStep_;
   const std::size_t n = particles_.size();
 #pragma omp parallel for schedule(static) if (threads_ > 1)
   for (std::size_t i = 0; i < n; ++i) {
-    particles_.velocity[i] += (0.5 * dt * particles_.inverseMass[i]) * particles_.force[i];
-    particles_.angularVelocity[i] += (0.5 * dt * particles_.inverseInertia[i]) * particles_.torque[i];
+    kick(i, 0.5 * dt);
     particles_.position[i] += dt * particles_.velocity[i];
   }
   time_ += dt;
@@ -191,12 +206,10 @@ void Simulation::step() {
   if (structureChanged_ || neighbours_.needsRebuild(particles_)) rebuildNeighbours();
   computeForces();
 #pragma omp parallel for schedule(static) if (threads_ > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    particles_.velocity[i] += (0.5 * dt * particles_.inverseMass[i]) * particles_.force[i];
-    particles_.angularVelocity[i] += (0.5 * dt * particles_.inverseInertia[i]) * particles_.torque[i];
-  }
+  for (std::size_t i = 0; i < n; ++i) kick(i, 0.5 * dt);
   ++steps_;
   particleSteps_ += double(n);
+  for (auto& boundary : deletionBoundaries_) removeParticles(boundary->collect(particles_));
 }
 
 EnergyBudget Simulation::energy() const {
@@ -216,6 +229,7 @@ EnergyBudget Simulation::energy() const {
   e.dissipated = dissipationOfRemoved_;
   for (double d : dissipation_) e.dissipated += d;
   e.wallWork = wallWork_;
+  e.removed = energyOfRemoved_;
   return e;
 }
 
@@ -225,9 +239,9 @@ void Simulation::writeEnergySample() {
   const EnergyBudget e = energy();
   output_->appendSeries("energy",
                         {"time", "translational", "rotational", "gravitational", "elastic", "dissipated", "wall_work",
-                         "balance"},
+                         "removed", "balance"},
                         {time_, e.translational, e.rotational, e.gravitational, e.elastic, e.dissipated, e.wallWork,
-                         e.balance()});
+                         e.removed, e.balance()});
 }
 
 void Simulation::progress(bool force) {
@@ -237,10 +251,10 @@ void Simulation::progress(bool force) {
   lastProgress_ = now;
   const double elapsed = std::chrono::duration<double>(now - wallStart_).count();
   const double rate = elapsed > 0 ? steps_ / elapsed : 0.0;
-  const double left = rate > 0 ? (timeMax_ - time_) / timeStep_ / rate : 0.0;
+  const double left = rate > 0 ? std::max(0.0, std::min(expectedEndTime(), timeMax_) - time_) / timeStep_ / rate : 0.0;
   std::cerr << driverName_ << " [" << phase() << "] t = " << std::setprecision(4) << time_ << " s of " << timeMax_
             << " s, " << particles_.size() << " particles, " << std::setprecision(3) << rate << " steps/s, "
-            << "at most " << std::setprecision(3) << left << " s left\n";
+            << "about " << std::setprecision(3) << left << " s left\n";
 }
 
 void Simulation::reportPairs(JsonObject& j) const {
@@ -275,7 +289,7 @@ void Simulation::writeSummary(double wallSeconds) {
   JsonObject energyJson;
   energyJson.set("translational", e.translational).set("rotational", e.rotational);
   energyJson.set("gravitational", e.gravitational).set("elastic", e.elastic);
-  energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork);
+  energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork).set("removed", e.removed);
   j.set("energy", energyJson);
   j.merge(summary_);
   writeFileAtomically(outputDirectory_ + "/summary.json", j.str() + "\n");
@@ -291,6 +305,7 @@ void Simulation::solve() {
   neighbours_.configure(sliding_, rolling_);
   neighbours_.setSkin(skinRatio_ * 2.0 * radiiForTimeStep_[0]);
   prepareOutput();
+  for (auto& w : walls_) w->moveTo(time_);
   rebuildNeighbours();
   computeForces();
   if (energyInterval_ <= 0.0) energyInterval_ = timeMax_ / 200.0;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "Kernel/DeletionBoundary.h"
 #include "Kernel/EnergyBudget.h"
 #include "Kernel/JsonWriter.h"
 #include "Kernel/NeighbourList.h"
@@ -58,15 +59,28 @@ class Simulation {
   void removeParticles(const std::vector<std::uint32_t>& slots);
   // Call after adding particles during the run, so that the neighbour list takes them in.
   void particlesAdded() { structureChanged_ = true; }
+  // Particles whose centres pass this plane are removed after every step (and counted there).
+  DeletionBoundary& addDeletionBoundary(const Vec3& normal, const Vec3& point) {
+    deletionBoundaries_.push_back(std::make_unique<DeletionBoundary>(normal, point));
+    return *deletionBoundaries_.back();
+  }
 
   // --- time ----------------------------------------------------------------------------------
   double time() const { return time_; }
   double timeStep() const { return timeStep_; }
   double timeMax() const { return timeMax_; }
   void setTimeMax(double t) { timeMax_ = t; }
+  // Defaults of --time-step-ratio, --skin-ratio, --snapshot-interval and --energy-interval for
+  // this driver (call in the constructor).
+  void setTimeStepRatio(double ratio) { timeStepRatio_ = ratio; }
+  void setSkinRatio(double ratio) { skinRatio_ = ratio; }
+  void setOutputIntervals(double snapshot, double energy) {
+    snapshotInterval_ = snapshot;
+    energyInterval_ = energy;
+  }
   std::uint64_t steps() const { return steps_; }
-  // Radii from which the time step and the reported pair properties follow when the scene starts
-  // without particles (e.g. they are inserted later from a size distribution).
+  // Radii from which the time step and the reported pair properties follow (e.g. those of the
+  // size distribution); without this call they are taken from the particles at the start.
   void setRadiiForTimeStep(double smallest, double median, double largest);
 
   // --- diagnostics ---------------------------------------------------------------------------
@@ -90,8 +104,10 @@ class Simulation {
   virtual void actionsAfterTimeStep() {}
   virtual bool continueSolve() { return true; }
   virtual void actionsAfterSolve() {}
-  // Shown in the progress line.
+  // Shown in the progress line: the phase, and the simulated time at which the run should end.
   virtual std::string phase() const { return "run"; }
+  virtual double expectedEndTime() const { return timeMax_; }
+  const Options& options() const { return *options_; }
 
  private:
   void addKernelOptions(Options& o);
@@ -100,6 +116,7 @@ class Simulation {
   void rebuildNeighbours(const std::vector<std::uint32_t>* newToOld = nullptr);
   void computeForces();
   void step();
+  void kick(std::size_t i, double halfStep);
   void writeSnapshot();
   void writeEnergySample();
   void writeSummary(double wallSeconds);
@@ -112,6 +129,7 @@ class Simulation {
   PeriodicBox box_;
   std::vector<std::unique_ptr<Wall>> walls_;
   std::vector<WallContacts> wallContacts_;
+  std::vector<std::unique_ptr<DeletionBoundary>> deletionBoundaries_;
   NeighbourList neighbours_;
   Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);
   bool sliding_ = false, rolling_ = false, adhesion_ = false;
@@ -140,6 +158,8 @@ class Simulation {
   double wallWork_ = 0.0;
   std::vector<double> dissipation_;  // per particle slot, accumulated over the run
   double dissipationOfRemoved_ = 0.0;
+  double energyOfRemoved_ = 0.0;  // mechanical energy the removed particles took with them
+  bool radiiGiven_ = false;
   double radiiForTimeStep_[3] = {0.0, 0.0, 0.0};
   double nextSnapshot_ = 0.0, nextEnergy_ = 0.0;
   std::mt19937_64 random_;

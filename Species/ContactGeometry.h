@@ -14,11 +14,17 @@ struct ContactGeometry {
   double effectiveRadius; // R_i R_j / (R_i + R_j), or R_i against a wall
 };
 
+// Energy bookkeeping: the work of the non-conservative part of the force (dashpots, friction) and
+// of the torques (all from friction) is booked as dissipated by the Kernel at its kicks, where it
+// changes the kinetic energy; `dissipated` adds what the contact's springs released this step
+// (minus the change of their stored energy), so that the budget closes to the integration error of
+// the conservative forces alone.
 struct ContactResponse {
-  Vec3 force = Vec3::Zero();    // on i; j receives -force
+  Vec3 force = Vec3::Zero();                 // on i; j receives -force
+  Vec3 nonConservativeForce = Vec3::Zero();  // the dashpot and friction part of `force`
   Vec3 torqueI = Vec3::Zero();
   Vec3 torqueJ = Vec3::Zero();
-  double dissipated = 0.0;      // energy dissipated by this contact during the step
+  double dissipated = 0.0;
 };
 
 }  // namespace dpm

@@ -35,7 +35,7 @@ struct ContactLaw {
     double normalForce = repulsive;
     if constexpr (adhesion) normalForce += ReversibleAdhesion::force(p, g.overlap, g.effectiveRadius);
     r.force = normalForce * g.normal;
-    r.dissipated = LinearViscoelastic::dissipatedPower(p, g) * dt;
+    r.nonConservativeForce = LinearViscoelastic::dampingForce(p, g) * g.normal;
     if (g.overlap <= 0.0) {  // adhesion range only: no friction, the springs relax
       r.dissipated += release(p, slidingSpring, rollingSpring);
       return;

@@ -12,8 +12,9 @@ struct LinearViscoelastic {
   static double repulsiveForce(const PairParameters& p, const ContactGeometry& g) {
     return g.overlap > 0.0 ? p.normalStiffness * g.overlap + p.normalDamping * g.overlapRate : 0.0;
   }
-  static double dissipatedPower(const PairParameters& p, const ContactGeometry& g) {
-    return g.overlap > 0.0 ? p.normalDamping * g.overlapRate * g.overlapRate : 0.0;
+  // The dashpot part of the force (non-conservative).
+  static double dampingForce(const PairParameters& p, const ContactGeometry& g) {
+    return g.overlap > 0.0 ? p.normalDamping * g.overlapRate : 0.0;
   }
   static double elasticEnergy(const PairParameters& p, double overlap) {
     return overlap > 0.0 ? 0.5 * p.normalStiffness * overlap * overlap : 0.0;

@@ -14,6 +14,7 @@ struct SlidingFriction {
     const Vec3 f = TangentialSpring::advance(p.slidingStiffness, p.slidingDamping, p.slidingFriction, repulsiveForce,
                                              g.normal, tangentialVelocity, dt, spring, r.dissipated);
     r.force += f;
+    r.nonConservativeForce += f;
     const Vec3 nxf = g.normal.cross(f);
     r.torqueI -= g.armI * nxf;
     r.torqueJ -= g.armJ * nxf;

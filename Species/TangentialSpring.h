@@ -10,7 +10,8 @@ namespace dpm {
 
 struct TangentialSpring {
   // Advances `spring` by one step of relative (tangential) velocity `velocity`, returns the force
-  // and adds the energy dissipated in this step (work absorbed minus change of stored energy).
+  // and subtracts the change of the spring's stored energy from `dissipated` (the force's work is
+  // booked by the Kernel).
   static Vec3 advance(double stiffness, double damping, double friction, double repulsiveForce, const Vec3& normal,
                       const Vec3& velocity, double dt, Vec3& spring, double& dissipated) {
     const double storedBefore = 0.5 * stiffness * spring.squaredNorm();
@@ -24,7 +25,7 @@ struct TangentialSpring {
       spring = -(f + damping * velocity) / stiffness;
     }
     const double storedAfter = 0.5 * stiffness * spring.squaredNorm();
-    dissipated += -f.dot(velocity) * dt - (storedAfter - storedBefore);
+    dissipated -= storedAfter - storedBefore;
     return f;
   }
 };

@@ -6,17 +6,17 @@ namespace dpm {
 
 class PlaneWall : public Wall {
  public:
+  // A non-zero velocity is a constant translation from t = 0 (setTranslation(velocity, 0)).
   PlaneWall(const Vec3& normal, const Vec3& point, const Vec3& velocity = Vec3::Zero());
   void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const override;
-  void moveTo(double t) override { point_ = origin_ + velocity_ * t; }
   std::string name() const override { return "PlaneWall"; }
   const Vec3& normal() const { return normal_; }
-  const Vec3& point() const { return point_; }
+  Vec3 point() const { return origin_ + displacement_; }
   // Signed distance of x from the plane (positive on the particle side).
-  double distance(const Vec3& x) const { return normal_.dot(x - point_); }
+  double distance(const Vec3& x) const { return normal_.dot(x - point()); }
 
  private:
-  Vec3 normal_, origin_, point_, velocity_;
+  Vec3 normal_, origin_;
 };
 
 }  // namespace dpm

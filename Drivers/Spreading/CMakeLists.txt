@@ -1,0 +1,6 @@
+add_library(dpm_spreading STATIC SpreadingParameters.cpp SpreadingSimulation.cpp)
+target_link_libraries(dpm_spreading PUBLIC dpm_kernel dpm_analysis)
+dpm_add_driver(BladeSpreading BladeSpreading.cpp)
+target_link_libraries(BladeSpreading PRIVATE dpm_spreading)
+dpm_add_driver(RollerSpreading RollerSpreading.cpp)
+target_link_libraries(RollerSpreading PRIVATE dpm_spreading)

@@ -1,0 +1,147 @@
+#include "Drivers/Spreading/SpreadingSimulation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "Kernel/Hdf5Writer.h"
+#include "Kernel/InsertionBoundary.h"
+#include "Walls/PlaneWall.h"
+
+namespace dpm {
+
+namespace {
+constexpr int checkEvery = 100;  // steps between checks of the phase criteria
+}
+
+SpreadingSimulation::SpreadingSimulation(const std::string& name) : Simulation(name) {
+  setTimeStepRatio(0.05);
+  setTimeMax(10.0);  // a cap only: the phases end the run
+}
+
+void SpreadingSimulation::addOptions(Options& o) { scene_.addOptions(o); }
+
+void SpreadingSimulation::setupInitialConditions() {
+  scene_.finalise(options());
+  const SpreadingParameters& s = scene_;
+  psd_ = std::make_unique<ParticleSizeDistribution>(s.d10, s.d50, s.d90, s.dMin, s.dMax);
+  species().add(s.species());
+  setRadiiForTimeStep(0.5 * s.dMin, 0.5 * s.d50, 0.5 * s.dMax);
+  periodicBox().setPeriodic(1, 0.0, s.width);
+  addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
+  deletion_ = &addDeletionBoundary(Vec3(1, 0, 0), Vec3(s.length, 0, 0));
+  const double height = s.powderVolume / ((s.heapXMax - s.heapXMin) * s.width * s.insertionPacking);
+  const InsertionResult r = InsertionBoundary::fill(particles(), periodicBox(), *psd_, Vec3(s.heapXMin, 0, 0),
+                                                    Vec3(s.heapXMax, s.width, height), s.powderVolume, s.density,
+                                                    0, random());
+  inserted_ = r.inserted;
+  insertedMass_ = r.mass;
+  insertedVolume_ = r.volume;
+  insertionHeight_ = r.hi.z();
+  insertedDiameters_.reserve(particles().size());
+  for (double radius : particles().radius) insertedDiameters_.push_back(2.0 * radius);
+  fallTime_ = std::sqrt(2.0 * insertionHeight_ / 9.81);
+  addTool();
+}
+
+double SpreadingSimulation::rmsSpeed() const {
+  const ParticleStore& p = particles();
+  double kinetic2 = 0.0, mass = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    kinetic2 += p.mass[i] * p.velocity[i].squaredNorm();
+    mass += p.mass[i];
+  }
+  return mass > 0.0 ? std::sqrt(kinetic2 / mass) : 0.0;
+}
+
+void SpreadingSimulation::actionsAfterTimeStep() {
+  if (steps() % checkEvery != 0) return;
+  const double t = time();
+  switch (phase_) {
+    case Phase::Settle:
+      if ((t >= fallTime_ && rmsSpeed() < scene_.settleSpeed) || t >= scene_.settleTimeMax) {
+        spreadStart_ = t;
+        startTool(t);
+        phase_ = Phase::Spread;
+      }
+      break;
+    case Phase::Spread:
+      if (t >= spreadStart_ + toolTravel() / scene_.toolSpeed) {
+        spreadEnd_ = t;
+        stopTool();
+        phase_ = Phase::Relax;
+      }
+      break;
+    case Phase::Relax:
+      if (rmsSpeed() < scene_.staticSpeed || t >= spreadEnd_ + scene_.relaxTimeMax) {
+        relaxEnd_ = t;
+        phase_ = Phase::Done;
+      }
+      break;
+    case Phase::Done:
+      break;
+  }
+}
+
+std::string SpreadingSimulation::phase() const {
+  switch (phase_) {
+    case Phase::Settle: return "settle";
+    case Phase::Spread: return "spread";
+    case Phase::Relax: return "relax";
+    default: return "done";
+  }
+}
+
+double SpreadingSimulation::expectedEndTime() const {
+  const double travel = toolTravel() / scene_.toolSpeed;
+  const double start = spreadStart_ >= 0.0 ? spreadStart_ : std::max(time(), fallTime_);
+  return start + travel + 0.1 * scene_.relaxTimeMax;
+}
+
+void SpreadingSimulation::actionsAfterSolve() {
+  const SpreadingParameters& s = scene_;
+  const LayerVolume layer{s.layerXMin, s.layerXMax, s.width, s.gap};
+  const LayerMetrics m = LayerMetrics::measure(particles(), layer, s.density, psd_->classEdges(s.sizeClasses),
+                                               insertedDiameters_);
+  JsonObject& j = summary();
+  j.set("tool", toolName());
+  j.set("surface_energy", s.surfaceEnergy);
+  j.set("bond_number", 9.0 * s.surfaceEnergy / (4.0 * s.density * s.d50 * s.d50 * 9.81));
+  j.set("particles_inserted", inserted_);
+  j.set("mass_inserted", insertedMass_);
+  j.set("volume_inserted", insertedVolume_);
+  j.set("insertion_height", insertionHeight_);
+  j.set("particles_deleted", deletion_->count());
+  j.set("mass_deleted", deletion_->mass());
+  j.set("layer_x_min", s.layerXMin);
+  j.set("layer_x_max", s.layerXMax);
+  j.set("layer_volume", layer.volume());
+  j.set("settle_end_time", spreadStart_);
+  j.set("spread_end_time", spreadEnd_);
+  j.set("relax_end_time", relaxEnd_);
+  j.set("finished", phase_ == Phase::Done);
+  m.write(j);
+  if (Hdf5Writer* h5 = output()) {
+    auto write = [&](const std::string& name, const std::vector<double>& v) {
+      h5->writeArray("/layer/" + name, v, {hsize_t(v.size())});
+    };
+    write("size_class_edges", m.classEdges);
+    write("retained_fraction_by_class", m.retainedFractionByClass);
+    write("layer_fraction_by_class", m.layerFractionByClass);
+    write("inserted_by_class", {m.insertedByClass.begin(), m.insertedByClass.end()});
+    write("retained_by_class", {m.retainedByClass.begin(), m.retainedByClass.end()});
+    write("deleted_diameters", deletion_->diameters());
+    h5->setAttribute("/layer", "mass_fraction", m.massFraction);
+    h5->setAttribute("/layer", "layer_x_min", s.layerXMin);
+    h5->setAttribute("/layer", "layer_x_max", s.layerXMax);
+  }
+  std::printf("%s: MF = %.2f %% (layer x in [%.3g, %.3g] m, z < %.3g m), %zu inserted, %zu retained, %zu deleted\n",
+              driverName().c_str(), 100.0 * m.massFraction, s.layerXMin, s.layerXMax, s.gap, inserted_,
+              m.retainedParticles, deletion_->count());
+  std::printf("retained fraction by diameter class (um):");
+  for (std::size_t k = 0; k < m.retainedFractionByClass.size(); ++k)
+    std::printf(" [%.0f,%.0f) %.2f", 1e6 * m.classEdges[k], 1e6 * m.classEdges[k + 1], m.retainedFractionByClass[k]);
+  std::printf("\n");
+}
+
+}  // namespace dpm

@@ -1,0 +1,282 @@
+// The Kernel's physics against closed forms, in-process with small scenes: restitution and contact
+// duration of the linear spring-dashpot, sliding onset on an incline, the 5/7 rule, rolling
+// resistance, adhesive pull-off and static overlap. Each test states its tolerance and why.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "Tests/TestScene.h"
+
+namespace dpm {
+namespace {
+
+using test::Scene;
+using test::gravity;
+using test::mass;
+using test::makeSpecies;
+
+struct Collision {
+  double restitution, duration;  // relative to the closed forms' e and t_c: measured / expected
+  double mapRestitution;         // e of the same collision through the scheme written out in 1D
+};
+
+// Restitution of a head-on collision at speed v through the Kernel's scheme written out for the
+// overlap d of a pair of effective mass m: kick-drift-kick, the force -(k d + eta u) evaluated
+// after the drift with the half-step rate u, and acting while d > 0.
+double kickDriftKickRestitution(double k, double eta, double m, double v, double dt, double gap) {
+  double d = -gap, u = v, f = 0.0;
+  bool touched = false;
+  for (int n = 0; n < 1000000; ++n) {
+    u += 0.5 * dt * f / m;
+    d += dt * u;
+    f = d > 0.0 ? -(k * d + eta * u) : 0.0;
+    u += 0.5 * dt * f / m;
+    if (d > 0.0) touched = true;
+    else if (touched) break;
+  }
+  return -u / v;
+}
+
+// Head-on collision at 0.1 m/s of a sphere of radius 20 um with a sphere of 14 um at rest (or with
+// the wall z = 0), no gravity; the species gives the pair collision time tc and restitution e, and
+// the time step is `ratio` tc. `phase` (0..1) sets where in a step the contact begins.
+Collision collide(bool wall, double e, double ratio, double phase, const std::string& name) {
+  const double r1 = 20e-6, r2 = 14e-6, speed = 0.1, tc = 2e-5;
+  const double mEff = wall ? mass(r1) : mass(r1) * mass(r2) / (mass(r1) + mass(r2));
+  const double dt = ratio * tc, gap = (10.0 + phase) * speed * dt;  // the gap closes in 10 + phase steps
+  const SpeciesParameters sp = makeSpecies(tc, e, mEff);
+  Scene s;
+  test::ContactWatch watch;
+  s.setup = [&](Scene& sc) {
+    sc.species().add(sp);
+    sc.setGravity(Vec3::Zero());
+    if (wall) {
+      sc.addWall<PlaneWall>(Vec3::UnitZ(), Vec3::Zero());
+      sc.particles().add(Vec3(0, 0, r1 + gap), Vec3(0, 0, -speed), r1, test::density, 0);
+    } else {
+      sc.particles().add(Vec3::Zero(), Vec3::Zero(), r2, test::density, 0);
+      sc.particles().add(Vec3(0, 0, r1 + r2 + gap), Vec3(0, 0, -speed), r1, test::density, 0);
+    }
+  };
+  auto relative = [wall](Scene& sc) {
+    const ParticleStore& p = sc.particles();
+    return wall ? p.velocity[0].z() : p.velocity[1].z() - p.velocity[0].z();
+  };
+  auto overlap = [wall](Scene& sc) {
+    const ParticleStore& p = sc.particles();
+    return wall ? p.radius[0] - p.position[0].z() : p.radius[0] + p.radius[1] - (p.position[1] - p.position[0]).norm();
+  };
+  s.after = [&](Scene& sc) { watch.observe(sc.time(), overlap(sc)); };
+  s.proceed = [&](Scene&) { return !watch.over(); };  // no force acts once the overlap is <= 0
+  s.run(name, 10 * tc, {"--time-step", test::number(dt)});
+  return {relative(s) / speed / e, watch.duration() / tc,
+          kickDriftKickRestitution(sp.normalStiffness, sp.normalDamping, mEff, speed, dt, gap)};
+}
+
+TEST(KernelPhysics, CollisionFollowsTheKickDriftKickSchemeExactly) {
+  // The Kernel reproduces its documented scheme (written out in 1D above) to rounding, for a pair
+  // and for the wall, including the contact's start and end inside a step: tolerance 1e-9.
+  double worst = 0.0;
+  for (bool wall : {false, true})
+    for (double e : {0.2, 0.5, 0.9})
+      for (double phase : {0.1, 0.8}) {
+        const Collision c = collide(wall, e, 0.02, phase, "scheme");
+        worst = std::max(worst, std::abs(c.restitution * e / c.mapRestitution - 1.0));
+        EXPECT_NEAR(c.restitution * e, c.mapRestitution, 1e-9 * e) << (wall ? "wall" : "pair") << " e = " << e;
+      }
+  std::cout << "Kernel against the 1D scheme: largest relative difference of e " << worst << "\n";
+}
+
+TEST(KernelPhysics, RestitutionAndContactDurationMatchClosedForm) {
+  // e = exp(-g t_c) and t_c = pi / sqrt(w0^2 - g^2), measured over 8 phases of the contact's start
+  // within a step. The scheme is of first order here: the dashpot force jumps from -eta u to 0
+  // when the overlap returns to zero, and the last step applies it for a whole step; this costs
+  // up to 2 g dt = 2 |ln e| dt/t_c of e. Tolerances: |e_sim/e - 1| <= 2.5 |ln e| dt/t_c (measured
+  // coefficient up to 2.3), which is within the expected 0.5% only for e = 0.9 at t_c/50 (0.4%);
+  // |t_c,sim - t_c| <= 0.8 dt (measured up to 0.62 dt). From t_c/50 to t_c/200 the worst errors
+  // must fall at least 3-fold (measured: 4-fold for e <= 0.5, 4 to 45-fold for e = 0.9).
+  for (bool wall : {false, true})
+    for (double e : {0.2, 0.5, 0.9}) {
+      const std::string label = std::string(wall ? "wall" : "pair") + " e = " + test::number(e);
+      double worstE[2] = {0, 0}, worstT[2] = {0, 0};
+      const double ratios[2] = {0.02, 0.005};
+      for (int k = 0; k < 2; ++k)
+        for (int phase = 0; phase < 8; ++phase) {
+          const Collision c = collide(wall, e, ratios[k], phase / 8.0, "restitution");
+          worstE[k] = std::max(worstE[k], std::abs(c.restitution - 1.0));
+          worstT[k] = std::max(worstT[k], std::abs(c.duration - 1.0));
+        }
+      std::cout << label << ": worst relative error of e " << worstE[0] << " (dt = t_c/50), " << worstE[1]
+                << " (t_c/200); of t_c " << worstT[0] << ", " << worstT[1] << "\n";
+      for (int k = 0; k < 2; ++k) {
+        EXPECT_LT(worstE[k], 2.5 * std::abs(std::log(e)) * ratios[k]) << label << " dt/t_c = " << ratios[k];
+        EXPECT_LT(worstT[k], 0.8 * ratios[k]) << label << " dt/t_c = " << ratios[k];
+      }
+      EXPECT_LT(worstE[1], worstE[0] / 3.0) << label;
+      EXPECT_LT(worstT[1], worstT[0] / 3.0) << label;
+      if (e >= 0.9) {
+        EXPECT_LT(worstE[0], 5e-3) << label;
+      }
+    }
+}
+
+// A sphere (R = 20 um) at rest on a plane inclined by theta, mu_s = 0.2 (tan theta_c = 3.5 mu_s =
+// 0.7, theta_c = 35 deg), no rolling friction. The acceleration is measured between 0.2 ms (after
+// the sliding spring has settled) and 2.2 ms.
+struct InclineResult {
+  double acceleration, angularAcceleration;
+};
+InclineResult incline(double thetaDeg, const std::string& name) {
+  const double r = 20e-6, tc = 2e-5, mu = 0.2, t1 = 2e-4, t2 = 2.2e-3, theta = thetaDeg * M_PI / 180.0;
+  Scene s;
+  double v1 = NAN, w1 = NAN, v2 = NAN, w2 = NAN, time1 = 0, time2 = 0;
+  s.setup = [&](Scene& sc) {
+    const SpeciesParameters sp = makeSpecies(tc, 0.5, mass(r), mu);
+    sc.species().add(sp);
+    sc.setGravity(gravity * Vec3(std::sin(theta), 0, -std::cos(theta)));
+    sc.addWall<PlaneWall>(Vec3::UnitZ(), Vec3::Zero());
+    const double overlap = mass(r) * gravity * std::cos(theta) / sp.normalStiffness;
+    sc.particles().add(Vec3(0, 0, r - overlap), Vec3::Zero(), r, test::density, 0);
+  };
+  s.after = [&](Scene& sc) {
+    const ParticleStore& p = sc.particles();
+    if (std::isnan(v1) && sc.time() >= t1) v1 = p.velocity[0].x(), w1 = p.angularVelocity[0].y(), time1 = sc.time();
+    if (std::isnan(v2) && sc.time() >= t2) v2 = p.velocity[0].x(), w2 = p.angularVelocity[0].y(), time2 = sc.time();
+  };
+  s.run(name, t2 + 1e-6);
+  return {(v2 - v1) / (time2 - time1), (w2 - w1) / (time2 - time1)};
+}
+
+TEST(KernelPhysics, InclineRollsBelowAndSlidesAboveTanThetaOf3p5MuS) {
+  // Tolerance 1e-4 relative on both accelerations (measured: below 1e-5).
+  const double r = 20e-6, mu = 0.2;
+  for (double deg : {25.0, 32.0}) {  // tan = 0.47, 0.62 < 0.7: rolls without slip, a = 5/7 g sin
+    const InclineResult res = incline(deg, "incline_roll");
+    const double th = deg * M_PI / 180.0, a = 5.0 / 7.0 * gravity * std::sin(th);
+    std::cout << deg << " deg (rolls): relative error of a " << res.acceleration / a - 1 << "\n";
+    EXPECT_NEAR(res.acceleration, a, 1e-4 * a) << deg;
+    EXPECT_NEAR(res.angularAcceleration * r, a, 1e-4 * a) << deg;  // no slip
+  }
+  for (double deg : {38.0, 45.0}) {  // tan = 0.78, 1 > 0.7: slides, a = g (sin - mu cos)
+    const InclineResult res = incline(deg, "incline_slide");
+    const double th = deg * M_PI / 180.0, a = gravity * (std::sin(th) - mu * std::cos(th));
+    const double alpha = 2.5 * mu * gravity * std::cos(th) / r;  // friction torque mu m g cos R / (2/5 m R^2)
+    std::cout << deg << " deg (slides): relative error of a " << res.acceleration / a - 1 << ", of alpha "
+              << res.angularAcceleration / alpha - 1 << "\n";
+    EXPECT_NEAR(res.acceleration, a, 1e-4 * a) << deg;
+    EXPECT_NEAR(res.angularAcceleration, alpha, 1e-4 * alpha) << deg;
+  }
+}
+
+TEST(KernelPhysics, SlidingSphereEndsRollingAtFiveSeventhsAfterTwoV0Over7MuG) {
+  // A sphere launched at v0 = 1 cm/s without spin on a flat plane, mu_s = 0.3: slip stops at
+  // t = 2 v0 / (7 mu g) = 0.97 ms, then it rolls at 5/7 v0. Tolerance: 1e-3 on the time (the
+  // crossing is interpolated between steps; measured 1e-4), 1e-4 on the final speed (angular
+  // momentum about the contact point is conserved up to the arm R - delta/2; measured 5e-6).
+  const double r = 20e-6, v0 = 0.01, mu = 0.3, tRoll = 2 * v0 / (7 * mu * gravity);
+  Scene s;
+  test::ZeroCrossing slip;
+  s.setup = [&](Scene& sc) {
+    const SpeciesParameters sp = makeSpecies(2e-5, 0.5, mass(r), mu);
+    sc.species().add(sp);
+    sc.setGravity(Vec3(0, 0, -gravity));
+    sc.addWall<PlaneWall>(Vec3::UnitZ(), Vec3::Zero());
+    sc.particles().add(Vec3(0, 0, r - mass(r) * gravity / sp.normalStiffness), Vec3(v0, 0, 0), r, test::density, 0);
+  };
+  s.after = [&](Scene& sc) {
+    const ParticleStore& p = sc.particles();
+    slip.observe(sc.time(), p.velocity[0].x() - p.angularVelocity[0].y() * r);
+  };
+  s.run("five_sevenths", 2.5 * tRoll);
+  const ParticleStore& p = s.particles();
+  std::cout << "5/7 rule: relative error of the time to roll " << slip.time / tRoll - 1 << ", of the final speed "
+            << p.velocity[0].x() / (5.0 / 7.0 * v0) - 1 << "\n";
+  ASSERT_TRUE(slip.found());
+  EXPECT_NEAR(slip.time, tRoll, 1e-3 * tRoll);
+  EXPECT_NEAR(p.velocity[0].x(), 5.0 / 7.0 * v0, 1e-4 * 5.0 / 7.0 * v0);
+  EXPECT_NEAR(p.angularVelocity[0].y() * r, 5.0 / 7.0 * v0, 1e-4 * 5.0 / 7.0 * v0);
+}
+
+TEST(KernelPhysics, RollingResistanceDeceleratesAtTenSeventhsMuRG) {
+  // A sphere rolling without slip at v0 = 5 mm/s, mu_r = 0.1, mu_s = 0.5: the rolling torque
+  // 2 R mu_r m g gives a = 10/7 mu_r g and a distance to rest v0^2 / (2 a). Tolerance 1e-3 on the
+  // distance and the time (measured: below 1e-5).
+  const double r = 20e-6, v0 = 5e-3, muR = 0.1, a = 10.0 / 7.0 * muR * gravity;
+  Scene s;
+  test::ZeroCrossing rest;
+  s.setup = [&](Scene& sc) {
+    const SpeciesParameters sp = makeSpecies(2e-5, 0.5, mass(r), 0.5, muR);
+    sc.species().add(sp);
+    sc.setGravity(Vec3(0, 0, -gravity));
+    sc.addWall<PlaneWall>(Vec3::UnitZ(), Vec3::Zero());
+    sc.particles().add(Vec3(0, 0, r - mass(r) * gravity / sp.normalStiffness), Vec3(v0, 0, 0), r, test::density, 0,
+                       Vec3(0, v0 / r, 0));
+  };
+  s.after = [&](Scene& sc) { rest.observe(sc.time(), sc.particles().velocity[0].x(), sc.particles().position[0].x()); };
+  s.proceed = [&](Scene&) { return !rest.found(); };
+  s.run("rolling_resistance", 2.0 * v0 / a);
+  ASSERT_TRUE(rest.found());
+  const double distance = v0 * v0 / (2 * a), time = v0 / a;
+  std::cout << "rolling resistance: relative error of the distance to rest " << rest.companion / distance - 1
+            << ", of the time " << rest.time / time - 1 << "\n";
+  EXPECT_NEAR(rest.companion, distance, 1e-3 * distance);
+  EXPECT_NEAR(rest.time, time, 1e-3 * time);
+}
+
+TEST(KernelPhysics, AdhesivePullOffAtThreeHalvesPiGammaR) {
+  // A sphere (R = 20 um, gamma = 1e-4 J/m^2: f_max = 9.4 nN = 6.5 m g) on the wall z = 0, pulled
+  // away by a gravity that grows from 0.95 f_max/m at 1% of f_max per ms. Quasi-statically the
+  // overlap (f_max - pull)/k_n reaches zero at pull = f_max, beyond which the adhesion weakens and
+  // the sphere leaves. Tolerances: 1e-3 on the pull at zero overlap, 3e-3 on the pull at which it
+  // leaves the adhesion range (it lags the ramp by the time it takes to cross the range).
+  const double r = 20e-6, gamma = 1e-4, fmax = 1.5 * M_PI * gamma * r, rate = 10.0;  // f_max per second
+  Scene s;
+  double range = 0.0, pullAtZero = NAN, pullAtRange = NAN;
+  auto pull = [&](double t) { return fmax * (0.95 + rate * t); };
+  s.setup = [&](Scene& sc) {
+    const SpeciesParameters sp = makeSpecies(2e-5, 0.5, mass(r), 0.0, 0.0, gamma);
+    sc.species().add(sp);
+    range = fmax / sp.adhesionStiffness;
+    sc.setGravity(Vec3(0, 0, pull(0.0) / mass(r)));
+    sc.addWall<PlaneWall>(Vec3::UnitZ(), Vec3::Zero());
+    sc.particles().add(Vec3(0, 0, r - (fmax - pull(0.0)) / sp.normalStiffness), Vec3::Zero(), r, test::density, 0);
+  };
+  s.before = [&](Scene& sc) { sc.setGravity(Vec3(0, 0, pull(sc.time()) / mass(r))); };
+  s.after = [&](Scene& sc) {
+    const double overlap = r - sc.particles().position[0].z();
+    if (std::isnan(pullAtZero) && overlap <= 0.0) pullAtZero = pull(sc.time());
+    if (std::isnan(pullAtRange) && overlap <= -range) pullAtRange = pull(sc.time());
+  };
+  s.proceed = [&](Scene&) { return std::isnan(pullAtRange); };
+  s.run("pull_off", 0.2 / rate);
+  std::cout << "pull-off: relative error of the pull at zero overlap " << pullAtZero / fmax - 1
+            << ", at the end of the adhesion range " << pullAtRange / fmax - 1 << "\n";
+  ASSERT_FALSE(std::isnan(pullAtRange)) << "the sphere never came off";
+  EXPECT_NEAR(pullAtZero, fmax, 1e-3 * fmax);
+  EXPECT_NEAR(pullAtRange, fmax, 3e-3 * fmax);
+  EXPECT_GT(pullAtRange, pullAtZero);
+}
+
+TEST(KernelPhysics, RestingAdhesiveSphereHasStaticOverlapOfWeightPlusPullOff) {
+  // Released at zero overlap, the damped sphere settles at (m g + f_max)/k_n. After 60 t_c (e = 0.5)
+  // the oscillation has decayed by 2^-60, so the tolerance is 1e-9 relative (measured 2e-12).
+  const double r = 20e-6, gamma = 1e-4, fmax = 1.5 * M_PI * gamma * r, tc = 2e-5;
+  Scene s;
+  double kn = 0.0;
+  s.setup = [&](Scene& sc) {
+    const SpeciesParameters sp = makeSpecies(tc, 0.5, mass(r), 0.3, 0.05, gamma);
+    kn = sp.normalStiffness;
+    sc.species().add(sp);
+    sc.setGravity(Vec3(0, 0, -gravity));
+    sc.addWall<PlaneWall>(Vec3::UnitZ(), Vec3::Zero());
+    sc.particles().add(Vec3(0, 0, r), Vec3::Zero(), r, test::density, 0);
+  };
+  s.run("static_overlap", 60 * tc);
+  const double expected = (mass(r) * gravity + fmax) / kn, overlap = r - s.particles().position[0].z();
+  std::cout << "static adhesive overlap: relative error " << overlap / expected - 1 << "\n";
+  EXPECT_NEAR(overlap, expected, 1e-9 * expected);
+}
+
+}  // namespace
+}  // namespace dpm

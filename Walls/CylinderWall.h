@@ -1,0 +1,32 @@
+#pragma once
+// An infinite rotating cylinder (the roller): particles live outside it. It spins about its axis
+// at angularVelocity (right-handed about axisDirection) and its axis follows the prescribed
+// translation. With the axis along +y, translation +v x and angular velocity -v/r, its lowest
+// point moves forward at 2v (the paper's counter-rotating roller).
+#include "Walls/Wall.h"
+
+namespace dpm {
+
+class CylinderWall : public Wall {
+ public:
+  CylinderWall(const Vec3& axisPoint, const Vec3& axisDirection, double radius, double angularVelocity);
+  void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const override;
+  std::string name() const override { return "CylinderWall"; }
+
+  Vec3 axisPoint() const { return axisOrigin_ + displacement_; }
+  const Vec3& axis() const { return axis_; }
+  double radius() const { return radius_; }
+  double angularVelocity() const { return angularVelocity_; }
+  void setAngularVelocity(double w) { angularVelocity_ = w; }
+  Vec3 spin() const { return angularVelocity_ * axis_; }
+  // Velocity of the roller's material at x (translation + rotation).
+  Vec3 surfaceVelocity(const Vec3& x) const { return velocity_ + spin().cross(x - axisPoint()); }
+  // Signed distance of x from the surface (positive outside).
+  double distance(const Vec3& x) const;
+
+ private:
+  Vec3 axisOrigin_, axis_;
+  double radius_, angularVelocity_;
+};
+
+}  // namespace dpm
