@@ -1,2 +1,3 @@
 add_subdirectory(SelfTests)
 add_subdirectory(Spreading)
+add_subdirectory(Examples)

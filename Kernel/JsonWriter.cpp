@@ -1,14 +1,19 @@
 #include "Kernel/JsonWriter.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 
 namespace dpm {
 
 std::string jsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
+  // the shortest of 15, 16 or 17 significant digits that reads back to the same double
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  for (int digits = 15; digits <= 17; ++digits) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
   // A locale with a decimal comma must not leak into the file.
   for (char* c = buffer; *c != '\0'; ++c)
     if (*c == ',') *c = '.';

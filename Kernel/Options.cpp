@@ -43,7 +43,7 @@ Options::Options(const std::string& caption) : description_(caption) {
 
 void Options::add(const std::string& name, double& target, const std::string& unit, const std::string& help,
                   Range range) {
-  description_.add_options()(name.c_str(), po::value<double>(&target)->default_value(target),
+  description_.add_options()(name.c_str(), po::value<double>(&target)->default_value(target, number(target)),
                              withUnit(help, unit).c_str());
   checks_.push_back([name, &target, range] {
     if (!range.contains(target))

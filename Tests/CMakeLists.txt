@@ -29,3 +29,13 @@ dpm_add_unit_test(BoundaryTests BoundaryTests.cpp)
 dpm_add_unit_test(KernelPhysicsTests KernelPhysicsTests.cpp)
 dpm_add_unit_test(KernelBookkeepingTests KernelBookkeepingTests.cpp)
 dpm_add_unit_test(WallTests WallTests.cpp)
+
+# The spreading drivers on a tiny scene (about 400 particles, seconds): self-tests against stored
+# reference output, and the same seed giving the same summary for 1 and 2 threads.
+set(DPM_TINY_SCENE --width 0.2e-3 --length 1.6e-3 --powder-volume 0.016e-9 --heap-x-min 0.2e-3 --heap-x-max 0.6e-3
+    --layer-x-min 0.6e-3 --layer-x-max 1.5e-3 --tool-speed 0.1 --mu-s 0.1 --mu-r 0.005)
+dpm_add_selftest(BladeSpreadingTiny BladeSpreading ${DPM_TINY_SCENE})
+dpm_add_selftest(RollerSpreadingTiny RollerSpreading ${DPM_TINY_SCENE} --bond-number 4)
+add_test(NAME reproducible.BladeSpreading
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:BladeSpreading>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reproducible/BladeSpreading ${DPM_TINY_SCENE} --bond-number 4)

@@ -49,7 +49,8 @@ TEST(JsonObject, DoublesRoundTripBitForBit) {
     const double parsed = std::strtod(text.c_str(), nullptr);
     EXPECT_EQ(std::memcmp(&parsed, &value, sizeof value), 0) << text;
   }
-  EXPECT_EQ(jsonNumber(0.1), "0.10000000000000001");
+  EXPECT_EQ(jsonNumber(0.1), "0.1");  // the shortest text that reads back exactly
+  EXPECT_EQ(jsonNumber(1.0 / 3.0), "0.3333333333333333");
   EXPECT_EQ(jsonNumber(2.0), "2");
 }
 

@@ -16,6 +16,8 @@ constexpr int checkEvery = 100;  // steps between checks of the phase criteria
 
 SpreadingSimulation::SpreadingSimulation(const std::string& name) : Simulation(name) {
   setTimeStepRatio(0.05);
+  setSkinRatio(0.3);
+  setOutputIntervals(5e-3, 5e-4);
   setTimeMax(10.0);  // a cap only: the phases end the run
 }
 

@@ -1,0 +1,1 @@
+dpm_add_driver(BouncingBall BouncingBall.cpp)
