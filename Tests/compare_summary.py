@@ -20,6 +20,19 @@ def flatten(value, prefix=""):
     return {prefix: value}
 
 
+def is_number(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def close(got, expected, rtol, atol):
+    """Numbers within tolerance, lists element by element, anything else equal."""
+    if is_number(got) and is_number(expected):
+        return math.isclose(got, expected, rel_tol=rtol, abs_tol=atol)
+    if isinstance(got, list) and isinstance(expected, list):
+        return len(got) == len(expected) and all(close(g, e, rtol, atol) for g, e in zip(got, expected))
+    return got == expected
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("reference")
@@ -39,13 +52,9 @@ def main():
             failures.append(f"{key}: missing (reference {expected})")
             continue
         got = out[key]
-        numeric = isinstance(expected, (int, float)) and not isinstance(expected, bool)
-        if numeric and isinstance(got, (int, float)) and not isinstance(got, bool):
-            if not math.isclose(got, expected, rel_tol=args.rtol, abs_tol=args.atol):
-                failures.append(f"{key}: {got!r} differs from reference {expected!r} "
-                                f"(rtol {args.rtol}, atol {args.atol})")
-        elif got != expected:
-            failures.append(f"{key}: {got!r} differs from reference {expected!r}")
+        if not close(got, expected, args.rtol, args.atol):
+            failures.append(f"{key}: {got!r} differs from reference {expected!r} "
+                            f"(rtol {args.rtol}, atol {args.atol})")
     for line in failures:
         print("MISMATCH", line)
     print(f"compared {len(ref)} values: {len(failures)} mismatches")
