@@ -14,7 +14,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
 
 add_subdirectory(Species)
 add_subdirectory(Walls)

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <filesystem>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
@@ -59,4 +60,24 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   syncParentDirectory(path);
 }
 
+}  // namespace dpm
+
+namespace dpm {
+void copyFileAtomically(const std::string& from, const std::string& to) {
+  const std::string tmp = to + ".tmp";
+  std::error_code ec;
+  std::filesystem::copy_file(from, tmp, std::filesystem::copy_options::overwrite_existing, ec);
+  if (!ec) {
+    // make the copy durable before it replaces the old file
+    if (std::FILE* f = std::fopen(tmp.c_str(), "rb+")) {
+      ::fsync(fileno(f));
+      std::fclose(f);
+    }
+    std::filesystem::rename(tmp, to, ec);
+  }
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw std::runtime_error("cannot copy '" + from + "' to '" + to + "': " + ec.message());
+  }
+}
 }  // namespace dpm

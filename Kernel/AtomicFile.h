@@ -9,3 +9,8 @@ namespace dpm {
 void writeFileAtomically(const std::string& path, const std::string& content);
 
 }  // namespace dpm
+
+namespace dpm {
+// Copies `from` to `to` through `to + ".tmp"` and a rename, so `to` is never half written.
+void copyFileAtomically(const std::string& from, const std::string& to);
+}  // namespace dpm

@@ -8,8 +8,12 @@ add_library(dpm_kernel STATIC
   NeighbourList.cpp
   Options.cpp
   ParticleStore.cpp
+  RestartFile.cpp
   Simulation.cpp
-  WallContacts.cpp)
+  SimulationRestart.cpp
+  ThreadPool.cpp
+  WallContacts.cpp
+  XdmfWriter.cpp)
 target_include_directories(dpm_kernel PUBLIC ${PROJECT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(dpm_kernel PUBLIC dpm_species dpm_walls Eigen3::Eigen Boost::program_options
-                      ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX)
+                      ${HDF5_C_LIBRARIES} Threads::Threads)

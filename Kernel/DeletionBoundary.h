@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "Kernel/ParticleStore.h"
+#include "Kernel/RestartFile.h"
 #include "Kernel/Vec3.h"
 
 namespace dpm {
@@ -30,6 +31,19 @@ class DeletionBoundary {
 
  private:
   Vec3 normal_, point_;
+ public:
+  void writeState(RestartWriter& w) const {
+    w.put(mass_);
+    w.put(diameters_);
+    w.put(masses_);
+  }
+  void readState(RestartReader& r) {
+    mass_ = r.getDouble();
+    r.get(diameters_);
+    r.get(masses_);
+  }
+
+ private:
   double mass_ = 0.0;
   std::vector<double> diameters_, masses_;
 };

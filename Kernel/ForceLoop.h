@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "Kernel/NeighbourList.h"
+#include "Kernel/ThreadPool.h"
 #include "Kernel/WallContacts.h"
 #include "Species/ContactLaw.h"
 
@@ -13,12 +14,31 @@ namespace dpm {
 
 struct ForceTally {
   double maxOverlapRatio = 0.0;  // largest overlap over the smaller diameter of its pair
+  std::uint32_t maxOverlapI = 0, maxOverlapJ = 0;  // its slots (J: the wall's index when a wall)
+  bool maxOverlapAtWall = false;
   double wallWork = 0.0;         // work done by the walls on the particles during the step
+
+  // Keeps the larger maximum; of equal ones the lower slot, as the serial pass would.
+  void merge(const ForceTally& other) {
+    if (other.maxOverlapRatio > maxOverlapRatio ||
+        (other.maxOverlapRatio == maxOverlapRatio && other.maxOverlapI < maxOverlapI)) {
+      maxOverlapRatio = other.maxOverlapRatio;
+      maxOverlapI = other.maxOverlapI;
+      maxOverlapJ = other.maxOverlapJ;
+      maxOverlapAtWall = other.maxOverlapAtWall;
+    }
+  }
 };
 
 namespace detail {
-inline void noteOverlap(double overlap, double smallerRadius, ForceTally& tally) {
-  if (overlap > tally.maxOverlapRatio * 2.0 * smallerRadius) tally.maxOverlapRatio = overlap / (2.0 * smallerRadius);
+inline void noteOverlap(double overlap, double smallerRadius, std::uint32_t i, std::uint32_t j, bool wall,
+                        ForceTally& tally) {
+  if (overlap > tally.maxOverlapRatio * 2.0 * smallerRadius) {
+    tally.maxOverlapRatio = overlap / (2.0 * smallerRadius);
+    tally.maxOverlapI = i;
+    tally.maxOverlapJ = j;
+    tally.maxOverlapAtWall = wall;
+  }
 }
 template <class Law>
 inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCandidate& c) {
@@ -77,7 +97,7 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
   Law::respond(pp, g, dt, sk, rk, resp);
   dissipated += resp.dissipated;
-  noteOverlap(g.overlap, std::min(ri, rj), tally);
+  noteOverlap(g.overlap, std::min(ri, rj), std::uint32_t(i), j, false, tally);
   return true;
 }
 }  // namespace detail
@@ -117,7 +137,7 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
 // ascending i; then its own sum).
 template <class Law>
 void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
-                           double dt, double* dissipation, ForceTally& tally, PairForceBuffers& b) {
+                           double dt, double* dissipation, ForceTally& tally, PairForceBuffers& b, ThreadPool& pool) {
   const std::size_t n = p.size(), ns = table.size();
   const PairParameters* pairs = table.pairData();
   b.pairForce.resize(nl.pairs());
@@ -128,19 +148,16 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
     b.pairTorqueJ.resize(nl.pairs());
     b.ownTorque.resize(n);
   }
-  double maxRatio = tally.maxOverlapRatio;
-#pragma omp parallel
-  {
-    ForceTally local;
-    local.maxOverlapRatio = tally.maxOverlapRatio;
-#pragma omp for schedule(dynamic, 512)
-    for (std::size_t i = 0; i < n; ++i) {
+  std::vector<ForceTally> local(std::size_t(pool.size()), tally);
+  pool.parallelFor(n, 256, [&](std::size_t first, std::size_t last, int worker) {
+    ForceTally& mine = local[std::size_t(worker)];
+    for (std::size_t i = first; i < last; ++i) {
       const PairParameters* row = pairs + p.species[i] * ns;
       Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), ti = Vec3::Zero();
       double di = 0.0;
       for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
         ContactResponse resp;
-        if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, local)) {
+        if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, mine)) {
           fi += resp.force;
           b.pairForce[k] = resp.force;
           fnci += resp.nonConservativeForce;
@@ -160,10 +177,10 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
       if constexpr (Law::torques) b.ownTorque[i] = ti;
       dissipation[i] += di;
     }
-#pragma omp critical
-    maxRatio = std::max(maxRatio, local.maxOverlapRatio);
-#pragma omp for schedule(static)
-    for (std::size_t k = 0; k < n; ++k) {
+  });
+  for (const ForceTally& t : local) tally.merge(t);
+  pool.parallelFor(n, 512, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t k = first; k < last; ++k) {
       Vec3 f = p.force[k];
       for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) f -= b.pairForce[nl.reversePair[r]];
       p.force[k] = f + b.ownForce[k];
@@ -177,8 +194,7 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
         p.torque[k] = t + b.ownTorque[k];
       }
     }
-  }
-  tally.maxOverlapRatio = maxRatio;
+  });
 }
 
 // Largest interaction range of any particle against a wall of species `wallSpecies`.
@@ -192,8 +208,8 @@ double wallRange(const ParticleStore& p, const SpeciesTable& table, std::uint32_
 }
 
 template <class Law>
-void addWallForces(ParticleStore& p, const Wall& wall, WallContacts& wc, const SpeciesTable& table, double dt,
-                   double* dissipation, ForceTally& tally) {
+void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, WallContacts& wc,
+                   const SpeciesTable& table, double dt, double* dissipation, ForceTally& tally) {
   wc.candidates.clear();
   wall.findContacts(p, wallRange<Law>(p, table, wall.species), wc.candidates);
   wc.nextParticle.clear();
@@ -226,7 +242,7 @@ void addWallForces(ParticleStore& p, const Wall& wall, WallContacts& wc, const S
     dissipation[i] += resp.dissipated +
                       (resp.nonConservativeForce.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
     tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
-    detail::noteOverlap(g.overlap, p.radius[i], tally);
+    detail::noteOverlap(g.overlap, p.radius[i], i, wallIndex, true, tally);
     wc.nextParticle.push_back(i);
     if constexpr (Law::sliding) wc.nextSliding.push_back(sliding);
     if constexpr (Law::rolling) wc.nextRolling.push_back(rolling);

@@ -89,6 +89,77 @@ Hdf5Writer::Hdf5Writer(const std::string& path) : path_(path) {
   if (file_ < 0) throwHdf5(path_, "cannot create file");
 }
 
+namespace {
+std::string readStringAttribute(const std::string& file, hid_t location, const char* name) {
+  Handle attribute(H5Aopen(location, name, H5P_DEFAULT), H5Aclose);
+  Handle type(H5Aget_type(attribute.get()), H5Tclose);
+  if (attribute.get() < 0 || type.get() < 0) throwHdf5(file, std::string("cannot read attribute '") + name + "'");
+  Handle memoryType(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(memoryType.get(), H5T_VARIABLE);
+  H5Tset_cset(memoryType.get(), H5T_CSET_UTF8);
+  char* text = nullptr;
+  if (H5Aread(attribute.get(), memoryType.get(), &text) < 0) throwHdf5(file, std::string("cannot read '") + name + "'");
+  std::string value = text ? text : "";
+  H5free_memory(text);
+  return value;
+}
+
+double readDoubleAttribute(const std::string& file, hid_t location, const char* name) {
+  Handle attribute(H5Aopen(location, name, H5P_DEFAULT), H5Aclose);
+  double value = 0.0;
+  if (attribute.get() < 0 || H5Aread(attribute.get(), H5T_NATIVE_DOUBLE, &value) < 0)
+    throwHdf5(file, std::string("cannot read attribute '") + name + "'");
+  return value;
+}
+
+herr_t collectName(hid_t, const char* name, const H5L_info_t*, void* names) {
+  static_cast<std::vector<std::string>*>(names)->push_back(name);
+  return 0;
+}
+}  // namespace
+
+Hdf5Writer::Hdf5Writer(const std::string& path, double time) : path_(path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throwHdf5(path_, "cannot open file to resume");
+  // snapshots are numbered in time order: keep those up to `time`
+  for (;;) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/snapshots/%06zu", snapshotCount_);
+    if (H5Lexists(file_, "/snapshots", H5P_DEFAULT) <= 0 || H5Lexists(file_, name, H5P_DEFAULT) <= 0) break;
+    Handle group(H5Gopen2(file_, name, H5P_DEFAULT), H5Gclose);
+    if (readDoubleAttribute(path_, group.get(), "time") > time) {
+      for (std::size_t k = snapshotCount_;; ++k) {
+        std::snprintf(name, sizeof name, "/snapshots/%06zu", k);
+        if (H5Lexists(file_, name, H5P_DEFAULT) <= 0) break;
+        if (H5Ldelete(file_, name, H5P_DEFAULT) < 0) fail(std::string("cannot drop ") + name);
+      }
+      break;
+    }
+    ++snapshotCount_;
+  }
+  // series: keep the rows whose first column (time) is up to `time`
+  if (H5Lexists(file_, "/series", H5P_DEFAULT) <= 0) return;
+  Handle series(H5Gopen2(file_, "/series", H5P_DEFAULT), H5Gclose);
+  std::vector<std::string> names;
+  H5Literate(series.get(), H5_INDEX_NAME, H5_ITER_INC, nullptr, collectName, &names);
+  for (const std::string& name : names) {
+    Handle dataset(H5Dopen2(series.get(), name.c_str(), H5P_DEFAULT), H5Dclose);
+    Handle space(H5Dget_space(dataset.get()), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    if (dataset.get() < 0 || H5Sget_simple_extent_dims(space.get(), dims, nullptr) != 2)
+      fail("cannot read series '" + name + "'");
+    seriesColumns_["/series/" + name] = readStringAttribute(path_, dataset.get(), "columns");
+    std::vector<double> table(dims[0] * dims[1]);
+    if (!table.empty() && H5Dread(dataset.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, table.data()) < 0)
+      fail("cannot read series '" + name + "'");
+    hsize_t keep = 0;
+    while (keep < dims[0] && table[keep * dims[1]] <= time) ++keep;
+    const hsize_t shrunk[2] = {keep, dims[1]};
+    if (H5Dset_extent(dataset.get(), shrunk) < 0) fail("cannot shorten series '" + name + "'");
+  }
+}
+
 Hdf5Writer::~Hdf5Writer() {
   try {
     close();

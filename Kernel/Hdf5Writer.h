@@ -20,6 +20,9 @@ class Hdf5Writer {
  public:
   // Creates (truncates) the file. Throws std::runtime_error naming the path on failure.
   explicit Hdf5Writer(const std::string& path);
+  // Opens an existing file to go on writing a resumed run: snapshots and series rows later than
+  // `time` are dropped (they were written after the restart point) and numbering goes on.
+  Hdf5Writer(const std::string& path, double time);
   ~Hdf5Writer();  // closes the file if still open; never throws
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;

@@ -28,6 +28,34 @@ bool NeighbourList::needsRebuild(const ParticleStore& p) const {
   return false;
 }
 
+void NeighbourList::writeState(RestartWriter& w) const {
+  w.put(start);
+  w.put(partner);
+  w.put(image);
+  w.put(slidingSpring);
+  w.put(rollingSpring);
+  w.put(reverseStart);
+  w.put(reversePair);
+  w.put(reference_);
+  w.put(std::uint64_t(builds_));
+  w.put(cutoffMargin_);
+}
+
+void NeighbourList::readState(RestartReader& r) {
+  r.get(start);
+  r.get(partner);
+  r.get(image);
+  r.get(slidingSpring);
+  r.get(rollingSpring);
+  r.get(reverseStart);
+  r.get(reversePair);
+  r.get(reference_);
+  builds_ = r.getUint();
+  cutoffMargin_ = r.getDouble();
+  if ((sliding_ && slidingSpring.size() != partner.size()) || (rolling_ && rollingSpring.size() != partner.size()))
+    throw std::runtime_error("restart file '" + r.path() + "': its contact history does not match the species");
+}
+
 void NeighbourList::binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize) {
   const std::size_t n = p.size();
   double lo[3], extent[3];

@@ -9,6 +9,7 @@
 
 #include "Kernel/ParticleStore.h"
 #include "Kernel/PeriodicBox.h"
+#include "Kernel/RestartFile.h"
 
 namespace dpm {
 
@@ -29,6 +30,9 @@ class NeighbourList {
              const std::vector<std::uint32_t>* newToOld = nullptr);
 
   std::size_t pairs() const { return partner.size(); }
+  // The list as it stands (with its springs and reference positions), for restarts.
+  void writeState(RestartWriter& w) const;
+  void readState(RestartReader& r);
   std::size_t builds() const { return builds_; }
   double cutoffMargin() const { return cutoffMargin_; }
 

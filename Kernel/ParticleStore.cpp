@@ -54,6 +54,38 @@ double ParticleStore::volume(std::size_t i) const {
   return 4.0 / 3.0 * M_PI * radius[i] * radius[i] * radius[i];
 }
 
+void ParticleStore::writeState(RestartWriter& w) const {
+  w.put(position);
+  w.put(velocity);
+  w.put(angularVelocity);
+  w.put(force);
+  w.put(torque);
+  w.put(nonConservativeForce);
+  w.put(radius);
+  w.put(mass);
+  w.put(inverseMass);
+  w.put(inverseInertia);
+  w.put(species);
+  w.put(id);
+  w.put(std::uint64_t(nextId_));
+}
+
+void ParticleStore::readState(RestartReader& r) {
+  r.get(position);
+  r.get(velocity);
+  r.get(angularVelocity);
+  r.get(force);
+  r.get(torque);
+  r.get(nonConservativeForce);
+  r.get(radius);
+  r.get(mass);
+  r.get(inverseMass);
+  r.get(inverseInertia);
+  r.get(species);
+  r.get(id);
+  nextId_ = r.getUint();
+}
+
 void ParticleStore::clear() {
   position.clear();
   velocity.clear();

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "Kernel/RestartFile.h"
 #include "Kernel/Vec3.h"
 
 namespace dpm {
@@ -39,6 +40,8 @@ class ParticleStore {
   std::uint64_t nextId() const { return nextId_; }
   void setNextId(std::uint64_t next) { nextId_ = next; }
   void clear();
+  void writeState(RestartWriter& w) const;
+  void readState(RestartReader& r);
 
  private:
   std::uint64_t nextId_ = 0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -11,8 +12,6 @@
 #include "Kernel/AtomicFile.h"
 #include "Kernel/ForceLoop.h"
 #include "Kernel/Hdf5Writer.h"
-
-#include <omp.h>
 
 namespace dpm {
 
@@ -38,6 +37,12 @@ void Simulation::addKernelOptions(Options& o) {
   o.add("seed", seed_, "seed of the random number generator", Range::atLeast(0.0));
   o.add("threads", threads_, "number of threads (results are identical for any number)", Range::between(1, 256));
   o.addSwitch("force", force_, "run even if the time step exceeds the stability limit");
+  o.add("max-overlap-ratio", maxOverlapLimit_, "-", "stop the run when an overlap exceeds this fraction of the "
+        "smaller diameter of its pair", Range::above(0.0));
+  o.add("restart-interval", restartInterval_, "s", "time between restart files (run.restart, with run.h5 at the "
+        "same point); 0: none", Range::atLeast(0.0));
+  o.add("restart", restartFile_, "resume from this restart file (written by the same driver and version, with "
+        "the same physical options), writing on into --out");
   o.addSwitch("quiet", quiet_, "no progress line");
 }
 
@@ -47,7 +52,7 @@ bool Simulation::configure(int argc, const char* const* argv) {
   addOptions(*options_);
   if (!options_->parse(argc, argv)) return false;
   random_.seed(std::uint64_t(seed_));
-  omp_set_num_threads(threads_);
+  pool_ = std::make_unique<ThreadPool>(threads_);
   return true;
 }
 
@@ -59,6 +64,9 @@ int Simulation::run(int argc, const char* const* argv) {
   } catch (const OptionError& e) {
     std::cerr << driverName_ << ": error: " << e.what() << "\n";
     return 2;
+  } catch (const RunStopped& e) {
+    std::cerr << driverName_ << ": run stopped: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     std::cerr << driverName_ << ": run failed: " << e.what() << "\n";
     return 1;
@@ -107,16 +115,23 @@ void Simulation::resolveTimeStep() {
 }
 
 void Simulation::prepareOutput() {
+  const std::string live = outputDirectory_ + "/run.h5.part";
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(outputDirectory_, ec);
   if (ec) throw OptionError("option --out: cannot create folder '" + outputDirectory_ + "': " + ec.message());
   try {
-    output_ = std::make_unique<Hdf5Writer>(outputDirectory_ + "/run.h5");
+    if (restartFile_.empty()) {
+      output_ = std::make_unique<Hdf5Writer>(live);
+    } else {  // go on from the run.h5 written with the restart file
+      copyFileAtomically(outputDirectory_ + "/run.h5", live);
+      output_ = std::make_unique<Hdf5Writer>(live, time_);
+    }
   } catch (const std::exception& e) {
     throw OptionError("option --out: cannot write into '" + outputDirectory_ + "': " + e.what());
   }
   output_->setAttribute("/", "driver", driverName_);
+  output_->setAttribute("/", "status", "running");
   const JsonObject values = options_ ? options_->values() : JsonObject();
   for (const auto& [key, text] : values.entries()) output_->setAttribute("/parameters", key, text);
 }
@@ -167,19 +182,36 @@ void Simulation::computeForces() {
     particles_.nonConservativeForce[i].setZero();
     particles_.torque[i].setZero();
   }
-  ForceTally tally;
-  tally.maxOverlapRatio = maxOverlapRatio_;
+  ForceTally tally;  // this step's largest overlap
   withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     using Law = decltype(law);
     if (threads_ > 1)
       addPairForcesThreaded<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally,
-                                 *pairBuffers_);
+                                 *pairBuffers_, *pool_);
     else
       addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally);
     for (std::size_t w = 0; w < walls_.size(); ++w)
-      addWallForces<Law>(particles_, *walls_[w], wallContacts_[w], species_, timeStep_, dissipation_.data(), tally);
+      addWallForces<Law>(particles_, *walls_[w], std::uint32_t(w), wallContacts_[w], species_, timeStep_,
+                         dissipation_.data(), tally);
   });
-  maxOverlapRatio_ = tally.maxOverlapRatio;
+  if (tally.maxOverlapRatio > maxOverlapLimit_) {
+    std::ostringstream msg;
+    msg << "at t = " << time_ << " s (step " << steps_ << ") particle " << particles_.id[tally.maxOverlapI]
+        << " overlaps "
+        << (tally.maxOverlapAtWall ? "wall " + walls_[tally.maxOverlapJ]->name()
+                                   : "particle " + std::to_string(particles_.id[tally.maxOverlapJ]))
+        << " by " << tally.maxOverlapRatio << " of the smaller diameter, past --max-overlap-ratio "
+        << maxOverlapLimit_ << " (contacts too soft for this load, or the time step too large)";
+    throw RunStopped(msg.str());
+  }
+  if (tally.maxOverlapRatio > maxOverlapRatio_) {
+    maxOverlapRatio_ = tally.maxOverlapRatio;
+    maxOverlapTime_ = time_;
+    maxOverlapParticle_ = particles_.id[tally.maxOverlapI];
+    maxOverlapPartner_ = tally.maxOverlapAtWall ? walls_[tally.maxOverlapJ]->name() + " " +
+                                                      std::to_string(tally.maxOverlapJ)
+                                                : "particle " + std::to_string(particles_.id[tally.maxOverlapJ]);
+  }
   wallWork_ += tally.wallWork;
 }
 
@@ -196,17 +228,19 @@ void Simulation::kick(std::size_t i, double halfStep) {
 void Simulation::step() {
   const double dt = timeStep_;
   const std::size_t n = particles_.size();
-#pragma omp parallel for schedule(static) if (threads_ > 1)
-  for (std::size_t i = 0; i < n; ++i) {
-    kick(i, 0.5 * dt);
-    particles_.position[i] += dt * particles_.velocity[i];
-  }
+  pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i) {
+      kick(i, 0.5 * dt);
+      particles_.position[i] += dt * particles_.velocity[i];
+    }
+  });
   time_ += dt;
   for (auto& w : walls_) w->moveTo(time_);
   if (structureChanged_ || neighbours_.needsRebuild(particles_)) rebuildNeighbours();
   computeForces();
-#pragma omp parallel for schedule(static) if (threads_ > 1)
-  for (std::size_t i = 0; i < n; ++i) kick(i, 0.5 * dt);
+  pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i) kick(i, 0.5 * dt);
+  });
   ++steps_;
   particleSteps_ += double(n);
   for (auto& boundary : deletionBoundaries_) removeParticles(boundary->collect(particles_));
@@ -233,7 +267,29 @@ EnergyBudget Simulation::energy() const {
   return e;
 }
 
-void Simulation::writeSnapshot() { output_->writeSnapshot(time_, particles_); }
+void Simulation::writeSnapshot() {
+  output_->writeSnapshot(time_, particles_);
+  lastSnapshotTime_ = time_;
+  char group[32];
+  std::snprintf(group, sizeof group, "/snapshots/%06zu", output_->snapshotCount() - 1);
+  xdmfSnapshots_.push_back({group, time_, particles_.size()});
+  writeXdmf(outputDirectory_ + "/run.xdmf", "run.h5", xdmfSnapshots_, xdmfImages_);
+}
+
+void Simulation::checkFinite() const {
+  const ParticleStore& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const char* what = !p.position[i].allFinite()          ? "position"
+                       : !p.velocity[i].allFinite()        ? "velocity"
+                       : !p.angularVelocity[i].allFinite() ? "angular velocity"
+                                                           : nullptr;
+    if (!what) continue;
+    std::ostringstream msg;
+    msg << "at t = " << time_ << " s (step " << steps_ << ") particle " << p.id[i] << " has a non-finite " << what
+        << " (the time step may be too large for the contact stiffness, see --time-step-ratio)";
+    throw RunStopped(msg.str());
+  }
+}
 
 void Simulation::writeEnergySample() {
   const EnergyBudget e = energy();
@@ -271,9 +327,11 @@ void Simulation::reportPairs(JsonObject& j) const {
   }
 }
 
-void Simulation::writeSummary(double wallSeconds) {
+void Simulation::writeSummary(double wallSeconds, const std::string& stopReason) {
   JsonObject j;
   j.set("driver", driverName_);
+  j.set("finished", stopReason.empty());
+  if (!stopReason.empty()) j.set("stop_reason", stopReason);
   j.set("parameters", options_ ? options_->values() : JsonObject());
   j.set("particles", particles_.size());
   j.set("steps", steps_);
@@ -283,6 +341,9 @@ void Simulation::writeSummary(double wallSeconds) {
   j.set("particle_steps_per_second", wallSeconds > 0 ? particleSteps_ / wallSeconds : 0.0);
   j.set("threads", threads_);
   j.set("max_overlap_ratio", maxOverlapRatio_);
+  j.set("max_overlap_time", maxOverlapTime_);
+  j.set("max_overlap_particle", maxOverlapParticle_);
+  j.set("max_overlap_partner", maxOverlapPartner_);
   j.set("neighbour_list_builds", neighbours_.builds());
   reportPairs(j);
   const EnergyBudget e = energy();
@@ -291,6 +352,11 @@ void Simulation::writeSummary(double wallSeconds) {
   energyJson.set("gravitational", e.gravitational).set("elastic", e.elastic);
   energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork).set("removed", e.removed);
   j.set("energy", energyJson);
+  // residual of the budget (walls' work - dissipated - change of kinetic, potential and elastic
+  // energy - what deleted particles carried off) over the work put in (the dissipated energy when
+  // no wall did work)
+  const double put = std::max(e.wallWork, e.dissipated);
+  j.set("energy_balance_error", put > 0.0 ? (e.balance() - balanceAtStart_) / put : 0.0);
   j.merge(summary_);
   writeFileAtomically(outputDirectory_ + "/summary.json", j.str() + "\n");
 }
@@ -304,41 +370,79 @@ void Simulation::solve() {
   resolveTimeStep();
   neighbours_.configure(sliding_, rolling_);
   neighbours_.setSkin(skinRatio_ * 2.0 * radiiForTimeStep_[0]);
+  if (energyInterval_ <= 0.0) energyInterval_ = timeMax_ / 200.0;
+  if (!pool_) pool_ = std::make_unique<ThreadPool>(threads_);
+  if (restartFile_.empty()) start();
+  else resume();
+  runLoop();
+}
+
+void Simulation::start() {
   prepareOutput();
   for (auto& w : walls_) w->moveTo(time_);
   rebuildNeighbours();
   computeForces();
-  if (energyInterval_ <= 0.0) energyInterval_ = timeMax_ / 200.0;
+  checkFinite();
+  balanceAtStart_ = energy().balance();
   writeSnapshot();
   writeEnergySample();
-  nextSnapshot_ = snapshotInterval_ > 0 ? snapshotInterval_ : std::numeric_limits<double>::infinity();
+  const double never = std::numeric_limits<double>::infinity();
+  nextSnapshot_ = snapshotInterval_ > 0 ? snapshotInterval_ : never;
   nextEnergy_ = energyInterval_;
+  nextRestart_ = restartInterval_ > 0 ? restartInterval_ : never;
+}
+
+void Simulation::runLoop() {
   wallStart_ = lastProgress_ = std::chrono::steady_clock::now();
-  bool snapshotCurrent = true;
-  while (time_ < timeMax_ - 0.5 * timeStep_ && continueSolve()) {
-    actionsBeforeTimeStep();
-    step();
-    actionsAfterTimeStep();
-    snapshotCurrent = false;
-    if (time_ >= nextSnapshot_ - 0.5 * timeStep_) {
-      writeSnapshot();
-      snapshotCurrent = true;
-      nextSnapshot_ += snapshotInterval_;
+  std::string stopReason;
+  try {
+    while (time_ < timeMax_ - 0.5 * timeStep_ && continueSolve()) {
+      actionsBeforeTimeStep();
+      step();
+      actionsAfterTimeStep();
+      const double due = time_ + 0.5 * timeStep_;
+      const bool snapshot = due >= nextSnapshot_, sample = due >= nextEnergy_, restart = due >= nextRestart_;
+      if (snapshot || sample || restart || steps_ % 100 == 0) checkFinite();  // nothing non-finite is written
+      if (snapshot) {
+        writeSnapshot();
+        nextSnapshot_ += snapshotInterval_;
+      }
+      if (sample) {
+        writeEnergySample();
+        nextEnergy_ += energyInterval_;
+      }
+      if (restart) {
+        nextRestart_ += restartInterval_;
+        checkpoint();
+      }
+      progress(false);
     }
-    if (time_ >= nextEnergy_ - 0.5 * timeStep_) {
-      writeEnergySample();
-      nextEnergy_ += energyInterval_;
-      output_->flush();
-    }
-    progress(false);
+    checkFinite();
+  } catch (const RunStopped& e) {
+    stopReason = e.what();
   }
-  const double wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
-  if (!snapshotCurrent) writeSnapshot();
+  const double wallSeconds =
+      wallSecondsBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+  if (!stopReason.empty()) {
+    finishOutput("stopped: " + stopReason);
+    writeSummary(wallSeconds, stopReason);
+    throw RunStopped(stopReason);
+  }
+  if (lastSnapshotTime_ != time_) writeSnapshot();
   writeEnergySample();
   progress(true);
   actionsAfterSolve();
-  writeSummary(wallSeconds);
+  writeXdmf(outputDirectory_ + "/run.xdmf", "run.h5", xdmfSnapshots_, xdmfImages_);
+  finishOutput("finished");
+  writeSummary(wallSeconds, "");
+}
+
+void Simulation::finishOutput(const std::string& status) {
+  output_->setAttribute("/", "status", status);
   output_->close();
+  std::error_code ec;
+  std::filesystem::rename(outputDirectory_ + "/run.h5.part", outputDirectory_ + "/run.h5", ec);
+  if (ec) throw std::runtime_error("cannot rename run.h5.part in '" + outputDirectory_ + "': " + ec.message());
 }
 
 }  // namespace dpm

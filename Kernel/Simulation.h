@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,9 @@
 #include "Kernel/Options.h"
 #include "Kernel/ParticleStore.h"
 #include "Kernel/PeriodicBox.h"
+#include "Kernel/ThreadPool.h"
 #include "Kernel/WallContacts.h"
+#include "Kernel/XdmfWriter.h"
 #include "Species/PairParameters.h"
 #include "Walls/Wall.h"
 
@@ -26,6 +29,15 @@ namespace dpm {
 
 class Hdf5Writer;
 struct PairForceBuffers;
+class RestartWriter;
+class RestartReader;
+
+// A run that cannot go on (a non-finite value, an overlap past the bound): the message says which
+// particle, when and why. The files written so far stay valid and record that the run stopped.
+class RunStopped : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class Simulation {
  public:
@@ -74,6 +86,7 @@ class Simulation {
   // this driver (call in the constructor).
   void setTimeStepRatio(double ratio) { timeStepRatio_ = ratio; }
   void setSkinRatio(double ratio) { skinRatio_ = ratio; }
+  void setRestartInterval(double interval) { restartInterval_ = interval; }
   void setOutputIntervals(double snapshot, double energy) {
     snapshotInterval_ = snapshot;
     energyInterval_ = energy;
@@ -93,6 +106,8 @@ class Simulation {
   // Results the driver adds to summary.json (in actionsAfterSolve, typically).
   JsonObject& summary() { return summary_; }
   Hdf5Writer* output() { return output_.get(); }
+  // A 2-D field written to run.h5 (e.g. a layer map) that run.xdmf should show in ParaView.
+  void addXdmfImage(const XdmfImage& image) { xdmfImages_.push_back(image); }
   int threads() const { return threads_; }
   bool quiet() const { return quiet_; }
 
@@ -104,6 +119,9 @@ class Simulation {
   virtual void actionsAfterTimeStep() {}
   virtual bool continueSolve() { return true; }
   virtual void actionsAfterSolve() {}
+  // The driver's own state for restart files (phase, times, counters); read back in the same order.
+  virtual void writeState(RestartWriter& /*w*/) const {}
+  virtual void readState(RestartReader& /*r*/) {}
   // Shown in the progress line: the phase, and the simulated time at which the run should end.
   virtual std::string phase() const { return "run"; }
   virtual double expectedEndTime() const { return timeMax_; }
@@ -111,6 +129,14 @@ class Simulation {
 
  private:
   void addKernelOptions(Options& o);
+  void start();
+  void resume();
+  void runLoop();
+  void checkFinite() const;
+  void checkpoint();
+  void writeRestart(const std::string& path) const;
+  void readRestart(RestartReader& r);
+  void finishOutput(const std::string& status);
   void resolveTimeStep();
   void prepareOutput();
   void rebuildNeighbours(const std::vector<std::uint32_t>* newToOld = nullptr);
@@ -119,7 +145,7 @@ class Simulation {
   void kick(std::size_t i, double halfStep);
   void writeSnapshot();
   void writeEnergySample();
-  void writeSummary(double wallSeconds);
+  void writeSummary(double wallSeconds, const std::string& stopReason);
   void progress(bool force);
   void reportPairs(JsonObject& j) const;
 
@@ -147,6 +173,9 @@ class Simulation {
   long long seed_ = 1;
   int threads_ = 1;
   bool force_ = false;
+  std::string restartFile_;
+  double restartInterval_ = 0.0;
+  double maxOverlapLimit_ = 0.2;
   bool quiet_ = false;
 
   // state
@@ -154,18 +183,25 @@ class Simulation {
   double timeStep_ = 0.0;
   std::uint64_t steps_ = 0;
   double particleSteps_ = 0.0;
-  double maxOverlapRatio_ = 0.0;
+  double maxOverlapRatio_ = 0.0, maxOverlapTime_ = 0.0;
+  std::uint64_t maxOverlapParticle_ = 0;
+  std::string maxOverlapPartner_ = "none";
   double wallWork_ = 0.0;
   std::vector<double> dissipation_;  // per particle slot, accumulated over the run
   double dissipationOfRemoved_ = 0.0;
   double energyOfRemoved_ = 0.0;  // mechanical energy the removed particles took with them
+  double balanceAtStart_ = 0.0;   // EnergyBudget::balance() at t = 0
   bool radiiGiven_ = false;
   double radiiForTimeStep_[3] = {0.0, 0.0, 0.0};
-  double nextSnapshot_ = 0.0, nextEnergy_ = 0.0;
+  double nextSnapshot_ = 0.0, nextEnergy_ = 0.0, nextRestart_ = 0.0, lastSnapshotTime_ = -1.0;
+  double wallSecondsBefore_ = 0.0;  // spent before the restart this run resumed from
   std::mt19937_64 random_;
   JsonObject summary_;
   std::unique_ptr<Hdf5Writer> output_;
+  std::vector<XdmfSnapshot> xdmfSnapshots_;
+  std::vector<XdmfImage> xdmfImages_;
   std::unique_ptr<PairForceBuffers> pairBuffers_;
+  std::unique_ptr<ThreadPool> pool_;
   std::chrono::steady_clock::time_point wallStart_, lastProgress_;
 };
 

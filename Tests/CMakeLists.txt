@@ -39,3 +39,26 @@ dpm_add_selftest(RollerSpreadingTiny RollerSpreading ${DPM_TINY_SCENE} --bond-nu
 add_test(NAME reproducible.BladeSpreading
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:BladeSpreading>
                  ${CMAKE_CURRENT_BINARY_DIR}/reproducible/BladeSpreading ${DPM_TINY_SCENE} --bond-number 4)
+dpm_add_unit_test(CoarseGrainingTests CoarseGrainingTests.cpp)
+target_link_libraries(CoarseGrainingTests PRIVATE dpm_analysis)
+dpm_add_unit_test(LayerUniformityTests LayerUniformityTests.cpp)
+target_link_libraries(LayerUniformityTests PRIVATE dpm_analysis)
+
+# Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped.
+add_test(NAME restart.RollerSpreadingKilledAndResumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:RollerSpreading>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/RollerSpreading ${DPM_TINY_SCENE} --bond-number 4)
+dpm_add_unit_test(MasterCurveFitTests MasterCurveFitTests.cpp)
+target_link_libraries(MasterCurveFitTests PRIVATE dpm_analysis)
+dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
+# Analysis: FitMasterCurve end to end, and Analysis/plot.py on a tiny blade run (about 20 s).
+add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_master_curve_test.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/fit_master_curve)
+add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
+# Hard cases (Tests/hard_cases.py): finite values, overlap below 1 % or a stop with a message,
+# no energy gained beyond the walls' work.
+foreach(case cohesion-bo15 cohesion-bo50 rolling-0.4 speed-100mm speed-500mm roller-pinch smallest-on-substrate
+             smallest-pair heap-at-rest time-step-near-limit)
+  add_test(NAME hardcase.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases.py ${PROJECT_BINARY_DIR}/Drivers
+                   ${CMAKE_CURRENT_BINARY_DIR}/hardcase ${case})
+endforeach()

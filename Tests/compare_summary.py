@@ -8,7 +8,7 @@ import math
 import sys
 
 SKIPPED = {"wall_seconds", "particle_steps_per_second", "threads", "parameters.out", "parameters.threads",
-           "parameters.quiet"}
+           "parameters.quiet", "parameters.restart"}
 
 
 def flatten(value, prefix=""):

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "Analysis/LayerUniformity.h"
 #include "Kernel/Hdf5Writer.h"
 #include "Kernel/InsertionBoundary.h"
 #include "Walls/PlaneWall.h"
@@ -18,10 +19,14 @@ SpreadingSimulation::SpreadingSimulation(const std::string& name) : Simulation(n
   setTimeStepRatio(0.05);
   setSkinRatio(0.3);
   setOutputIntervals(5e-3, 5e-4);
+  setRestartInterval(0.02);
   setTimeMax(10.0);  // a cap only: the phases end the run
 }
 
-void SpreadingSimulation::addOptions(Options& o) { scene_.addOptions(o); }
+void SpreadingSimulation::addOptions(Options& o) {
+  scene_.addOptions(o);
+  cg_.addOptions(o);
+}
 
 void SpreadingSimulation::setupInitialConditions() {
   scene_.finalise(options());
@@ -121,9 +126,16 @@ void SpreadingSimulation::actionsAfterSolve() {
   j.set("settle_end_time", spreadStart_);
   j.set("spread_end_time", spreadEnd_);
   j.set("relax_end_time", relaxEnd_);
-  j.set("finished", phase_ == Phase::Done);
+  j.set("phases_completed", phase_ == Phase::Done);  // false: stopped by --time-max first
   m.write(j);
+  // Layer uniformity (section 2.5.2): phi_bar over z in [0, gap] on the layer region, and its cv.
+  // The CG settings' defaults (the paper's w = 40 um, c = 3, 100 x 100) until they become options.
+  const CgSettings& cg = cg_;
+  const LayerUniformity u = LayerUniformity::measure(particles(), periodicBox(), layer, cg);
+  u.write(j);
   if (Hdf5Writer* h5 = output()) {
+    u.write(*h5);
+    addXdmfImage(u.xdmfImage());
     auto write = [&](const std::string& name, const std::vector<double>& v) {
       h5->writeArray("/layer/" + name, v, {hsize_t(v.size())});
     };
@@ -140,6 +152,8 @@ void SpreadingSimulation::actionsAfterSolve() {
   std::printf("%s: MF = %.2f %% (layer x in [%.3g, %.3g] m, z < %.3g m), %zu inserted, %zu retained, %zu deleted\n",
               driverName().c_str(), 100.0 * m.massFraction, s.layerXMin, s.layerXMax, s.gap, inserted_,
               m.retainedParticles, deletion_->count());
+  std::printf("%s: cv = %.3f, phi_bar mean %.3f, std %.3f (CG w = %.3g m, c = %.3g, %d x %d)\n", driverName().c_str(),
+              u.statistics.cv, u.statistics.mean, u.statistics.std, cg.width, cg.cutoff, cg.grid, cg.grid);
   std::printf("retained fraction by diameter class (um):");
   for (std::size_t k = 0; k < m.retainedFractionByClass.size(); ++k)
     std::printf(" [%.0f,%.0f) %.2f", 1e6 * m.classEdges[k], 1e6 * m.classEdges[k + 1], m.retainedFractionByClass[k]);

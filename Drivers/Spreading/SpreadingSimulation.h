@@ -6,6 +6,7 @@
 #include <string>
 
 #include "Analysis/LayerMetrics.h"
+#include "Analysis/LayerUniformity.h"
 #include "Drivers/Spreading/SpreadingParameters.h"
 #include "Kernel/ParticleSizeDistribution.h"
 #include "Kernel/Simulation.h"
@@ -35,9 +36,12 @@ class SpreadingSimulation : public Simulation {
   bool continueSolve() override { return phase_ != Phase::Done; }
   void actionsAfterSolve() override;
   std::string phase() const override;
+  void writeState(RestartWriter& w) const override;
+  void readState(RestartReader& r) override;
   double expectedEndTime() const override;
 
   SpreadingParameters scene_;
+  CgSettings cg_;  // coarse-graining of the layer (--cg-width, --cg-cutoff, --cg-grid, --cg-bins)
 
  private:
   double rmsSpeed() const;
