@@ -54,6 +54,16 @@ dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
 # Analysis: FitMasterCurve end to end, and Analysis/plot.py on a tiny blade run (about 20 s).
 add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_master_curve_test.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/fit_master_curve)
 add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
+
+# The Study tool (Drivers/Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
+# killed case resumed or rerun, collection); the tiny study run locally with one case killed by
+# SIGKILL and resumed (about 1 min); the same study through a local SLURM cluster (77: skipped).
+add_test(NAME study.unit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME study.local_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_local_tiny_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME study.slurm_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_slurm_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(study.slurm_tiny PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(study.local_tiny study.slurm_tiny PROPERTIES RESOURCE_LOCK study_two_cores)
+
 # Hard cases (Tests/hard_cases.py): finite values, overlap below 1 % or a stop with a message,
 # no energy gained beyond the walls' work.
 foreach(case cohesion-bo15 cohesion-bo50 rolling-0.4 speed-100mm speed-500mm roller-pinch smallest-on-substrate

@@ -2,7 +2,8 @@
 # Installs the Debian packages the project needs, when they are missing.
 set -euo pipefail
 packages=(build-essential cmake libeigen3-dev libboost-program-options-dev libhdf5-dev
-          libgtest-dev googletest libbenchmark-dev python3 python3-h5py python3-numpy python3-matplotlib)
+          libgtest-dev googletest libbenchmark-dev python3 python3-h5py python3-numpy python3-matplotlib
+          slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""A stand-in driver for the Study tool's tests (fast, and with restart support before the real
+drivers have it). `--help` looks like a Boost driver's; a run takes --steps steps of --step-seconds,
+writes run.restart after every step (unless FAKE_NO_RESTART is set: then --restart is not offered)
+and finally summary.json, whose results depend on the options only. --fail N exits with code N
+after writing to stderr; --set-cv -1 leaves cv out of the summary. FAKE_LOG: a file that gets each argv."""
+import json
+import os
+import sys
+import time
+
+RESTART = not os.environ.get("FAKE_NO_RESTART")
+OPTIONS = {"mu-s": 0.5, "mu-r": 0.1, "tool-speed": 0.1, "bond-number": 0.0, "steps": 5, "step-seconds": 0.05,
+           "fail": 0, "set-cv": 0.0, "seed": 1}
+
+
+def usage():
+    lines = ["Fake options (SI units):", "  -h [ --help ]                 print this help and exit",
+             "  --out arg (=out/Fake)         output folder", "  --quiet                       no progress line",
+             "  --force                       run anyway"]
+    lines += [f"  --{k} arg (={v})              option {k}" for k, v in OPTIONS.items()]
+    lines += ["                                (a continuation line naming --not-an-option)"]
+    if RESTART:
+        lines.append("  --restart arg                 resume from this restart file")
+    print("\n".join(lines))
+
+
+def main(argv):
+    if os.environ.get("FAKE_LOG"):
+        with open(os.environ["FAKE_LOG"], "a") as f:
+            f.write(json.dumps(argv) + "\n")
+    if "--help" in argv:
+        usage()
+        return 0
+    values, out, restart, i = dict(OPTIONS), "out/Fake", None, 0
+    while i < len(argv):
+        key = argv[i][2:]
+        if key in ("quiet", "force"):
+            i += 1
+            continue
+        if i + 1 >= len(argv):
+            print(f"Fake: error: option --{key} needs a value", file=sys.stderr)
+            return 2
+        if key == "out":
+            out = argv[i + 1]
+        elif key == "restart" and RESTART:
+            restart = argv[i + 1]
+        elif key in OPTIONS:
+            values[key] = type(OPTIONS[key])(float(argv[i + 1]))
+        else:
+            print(f"Fake: error: unknown option --{key}", file=sys.stderr)
+            return 2
+        i += 2
+    os.makedirs(out, exist_ok=True)
+    start, step = time.monotonic(), 0
+    if restart:
+        with open(restart) as f:
+            step = json.load(f)["step"]
+    first = step
+    while step < values["steps"]:
+        time.sleep(values["step-seconds"])
+        step += 1
+        if RESTART:
+            with open(os.path.join(out, "run.restart.tmp"), "w") as f:
+                json.dump({"step": step}, f)
+            os.replace(os.path.join(out, "run.restart.tmp"), os.path.join(out, "run.restart"))
+    if values["fail"]:
+        print("Fake: step 3: something went wrong", file=sys.stderr)
+        print(f"Fake: error: failing on purpose with code {values['fail']}", file=sys.stderr)
+        return values["fail"]
+    mf = 0.6 / (1.0 + 4.0 * values["mu-s"] + 2.0 * values["mu-r"] + 0.02 * values["bond-number"])
+    summary = {"driver": "Fake", "parameters": dict(values, out=out), "mass_fraction": mf,
+               "retained_fraction_by_class": [0.9, 0.8 - values["mu-s"], 0.5],
+               "size_class_edges": [1.2e-05, 3e-05, 5e-05, 7.9e-05], "wall_seconds": time.monotonic() - start,
+               "steps_here": values["steps"] - first, "energy": {"dissipated": 1e-9},
+               "energy_balance_error": 1e-6 * values["mu-s"]}
+    if values["set-cv"] >= 0:
+        summary["cv"] = values["set-cv"] or ((100 * mf / 20.0) ** 0.5 + (100 * mf / 20.5) ** 3.0) ** -1
+    with open(os.path.join(out, "summary.json"), "w") as f:
+        json.dump(summary, f)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
