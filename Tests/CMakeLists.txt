@@ -72,3 +72,8 @@ foreach(case cohesion-bo15 cohesion-bo50 rolling-0.4 speed-100mm speed-500mm rol
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases.py ${PROJECT_BINARY_DIR}/Drivers
                    ${CMAKE_CURRENT_BINARY_DIR}/hardcase ${case})
 endforeach()
+
+# Bad input: exit 2, a message naming the option and the allowed range, no output left behind.
+add_test(NAME badinput.RefusedWithMessages
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py ${PROJECT_BINARY_DIR}/Drivers
+                 ${CMAKE_CURRENT_BINARY_DIR}/badinput)

@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""Bad input is refused: each case must exit with code 2, name the option (and the allowed range
+where there is one) in its message, and leave no output folder behind.
+
+usage: bad_input.py BIN_DIR OUT_DIR"""
+import os
+import shutil
+import struct
+import subprocess
+import sys
+
+TINY = ["--width", "0.2e-3", "--length", "1.6e-3", "--powder-volume", "0.016e-9", "--heap-x-min", "0.2e-3",
+        "--heap-x-max", "0.6e-3", "--layer-x-min", "0.6e-3", "--layer-x-max", "1.5e-3"]
+MAGIC = b"PowderDPM restart\n"
+
+
+def expect_refusal(binary, out, args, *needles):
+    shutil.rmtree(out, ignore_errors=True)
+    proc = subprocess.run([binary, "--quiet", "--out", out] + args, capture_output=True, text=True)
+    message = proc.stderr.strip()
+    assert proc.returncode == 2, f"{args}: exit {proc.returncode}, expected 2 ({message})"
+    for needle in needles:
+        assert needle in message, f"{args}: '{needle}' not in: {message}"
+    assert not os.path.exists(out), f"{args}: left {out} behind"
+    print(f"ok  {' '.join(args[-2:]) if args else ''}: {message}")
+
+
+def main():
+    bin_dir, out_dir = sys.argv[1:3]
+    blade = os.path.join(bin_dir, "Spreading/BladeSpreading")
+    roller = os.path.join(bin_dir, "Spreading/RollerSpreading")
+    os.makedirs(out_dir, exist_ok=True)
+    out = os.path.join(out_dir, "refused")
+    expect_refusal(blade, out, ["--mu-s", "-0.1"], "--mu-s", "0 <= mu-s <= 10")
+    expect_refusal(blade, out, ["--mu-r", "-1"], "--mu-r", "0 <= mu-r")
+    expect_refusal(blade, out, ["--gap", "0"], "--gap", "0 < gap")
+    expect_refusal(blade, out, ["--gap", "-1e-4"], "--gap", "0 < gap")
+    expect_refusal(blade, out, ["--d10", "40e-6"], "--d10", "d10 < d50")
+    expect_refusal(blade, out, ["--powder-volume", "0"], "--powder-volume", "0 < powder-volume")
+    expect_refusal(blade, out, ["--preset", "huge"], "--preset", "small, paper")
+    expect_refusal(blade, out, ["--time-step-ratio", "2"], "--time-step-ratio", "<= 1")
+    expect_refusal(blade, out, ["--threads", "0"], "--threads", "1 <= threads")
+    expect_refusal(blade, out, ["--no-such-option", "1"], "no-such-option")
+    expect_refusal(blade, out, ["--config", os.path.join(out_dir, "missing.ini")], "--config", "cannot read")
+    malformed = os.path.join(out_dir, "malformed.ini")
+    with open(malformed, "w") as f:
+        f.write("mu-s = fast\n")
+    expect_refusal(blade, out, ["--config", malformed], "--config", "malformed", "mu-s")
+    unknown = os.path.join(out_dir, "unknown.ini")
+    with open(unknown, "w") as f:
+        f.write("mu-s = 0.2\nspeed-of-light = 3e8\n")
+    expect_refusal(blade, out, ["--config", unknown], "--config", "speed-of-light")
+    expect_refusal(blade, "/proc/no-such-folder/run", TINY + ["--time-max", "1e-4"], "--out", "cannot create")
+
+    # restart files: from another driver, another format version, a damaged one
+    source = os.path.join(out_dir, "roller")
+    shutil.rmtree(source, ignore_errors=True)
+    subprocess.run([roller, "--quiet", "--out", source, "--time-max", "0.002", "--restart-interval", "0.001"] + TINY,
+                   check=True, capture_output=True)
+    restart = os.path.join(source, "run.restart")
+    expect_refusal(blade, out, TINY + ["--restart", restart], "--restart", "written by driver RollerSpreading")
+    data = open(restart, "rb").read()
+    other_version = os.path.join(out_dir, "version.restart")
+    with open(other_version, "wb") as f:
+        f.write(MAGIC + struct.pack("<Q", 99) + data[len(MAGIC) + 8:])
+    expect_refusal(roller, out, TINY + ["--restart", other_version], "--restart", "format version 99")
+    damaged = os.path.join(out_dir, "damaged.restart")
+    with open(damaged, "wb") as f:
+        f.write(data[:-100] + bytes(100))
+    expect_refusal(roller, out, TINY + ["--restart", damaged], "--restart", "damaged")
+    expect_refusal(roller, out, TINY + ["--mu-s", "0.3", "--restart", restart], "--restart", "--mu-s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
