@@ -11,6 +11,7 @@ add_library(dpm_kernel STATIC
   RestartFile.cpp
   Simulation.cpp
   SimulationRestart.cpp
+  SnapshotReader.cpp
   ThreadPool.cpp
   WallContacts.cpp
   XdmfWriter.cpp)

@@ -57,6 +57,13 @@ inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCan
 }
 }  // namespace detail
 
+// Sizes a buffer to n, keeping a 10 % reserve instead of doubling when it grows.
+template <class T>
+void sizeBuffer(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) v.reserve(n + n / 10);
+  v.resize(n);
+}
+
 // Per-pair results of the threaded pass, gathered afterwards in the serial summation order.
 struct PairForceBuffers {
   std::vector<Vec3> pairForce, pairNonConservative, pairTorqueJ;  // per listed pair, as j receives them (negated forces)
@@ -140,13 +147,13 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
                            double dt, double* dissipation, ForceTally& tally, PairForceBuffers& b, ThreadPool& pool) {
   const std::size_t n = p.size(), ns = table.size();
   const PairParameters* pairs = table.pairData();
-  b.pairForce.resize(nl.pairs());
-  b.pairNonConservative.resize(nl.pairs());
-  b.ownForce.resize(n);
-  b.ownNonConservative.resize(n);
+  sizeBuffer(b.pairForce, nl.pairs());
+  sizeBuffer(b.pairNonConservative, nl.pairs());
+  sizeBuffer(b.ownForce, n);
+  sizeBuffer(b.ownNonConservative, n);
   if constexpr (Law::torques) {
-    b.pairTorqueJ.resize(nl.pairs());
-    b.ownTorque.resize(n);
+    sizeBuffer(b.pairTorqueJ, nl.pairs());
+    sizeBuffer(b.ownTorque, n);
   }
   std::vector<ForceTally> local(std::size_t(pool.size()), tally);
   pool.parallelFor(n, 256, [&](std::size_t first, std::size_t last, int worker) {
@@ -224,7 +231,7 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
   for (const WallContactCandidate& c : wc.candidates) {
     const std::uint32_t i = c.particle;
     const PairParameters& pp = table.pair(p.species[i], wall.species);
-    if (c.overlap <= -Law::range(pp, p.radius[i]) || (!Law::adhesion && c.overlap <= 0.0)) continue;
+    if (c.overlap <= -Law::range(pp, p.radius[i])) continue;  // range 0 without adhesion
     for (; old < wc.particle.size() && wc.particle[old] < i; ++old) releaseOld(old);
     Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
     if (old < wc.particle.size() && wc.particle[old] == i) {

@@ -10,6 +10,10 @@ namespace dpm {
 
 namespace {
 constexpr std::uint32_t removed = std::numeric_limits<std::uint32_t>::max();
+template <class... Vectors>
+void release(Vectors&... v) {
+  (std::decay_t<Vectors>().swap(v), ...);
+}
 const char* axisName(int a) { return a == 0 ? "x" : (a == 1 ? "y" : "z"); }
 }  // namespace
 
@@ -26,6 +30,21 @@ bool NeighbourList::needsRebuild(const ParticleStore& p) const {
   for (std::size_t i = 0; i < p.size(); ++i)
     if ((p.position[i] - reference_[i]).squaredNorm() > limit2) return true;
   return false;
+}
+
+namespace {
+template <class T>
+std::size_t bytes(const std::vector<T>& v) {
+  return sizeof(T) * v.capacity();
+}
+}  // namespace
+
+std::size_t NeighbourList::memoryBytes() const {
+  return bytes(start) + bytes(partner) + bytes(image) + bytes(slidingSpring) + bytes(rollingSpring) +
+         bytes(reverseStart) + bytes(reversePair) + bytes(reference_) + bytes(cellStart_) + bytes(cellMembers_) +
+         bytes(cellOf_) + bytes(oldStart_) + bytes(oldPartner_) + bytes(oldSliding_) + bytes(oldRolling_) +
+         bytes(candidates_) + bytes(candidateImages_) + bytes(oldToNew_) + bytes(carriedStart_) +
+         bytes(carriedPartner_) + bytes(carriedOrder_) + bytes(carriedSliding_) + bytes(carriedRolling_);
 }
 
 void NeighbourList::writeState(RestartWriter& w) const {
@@ -130,6 +149,10 @@ void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double
   start.assign(n + 1, 0);
   partner.clear();
   image.clear();
+  // about as many pairs as last time: reserve a 10 % margin rather than letting the arrays double
+  const std::size_t expected = oldPartner_.size() + oldPartner_.size() / 10;
+  if (partner.capacity() < expected) partner.reserve(expected);
+  if (image.capacity() < expected) image.reserve(expected);
   for (std::size_t i = 0; i < n; ++i) {
     const int ci[3] = {int(cellOf_[i] % cells_[0]), int(cellOf_[i] / cells_[0] % cells_[1]),
                        int(cellOf_[i] / cells_[0] / cells_[1])};
@@ -183,6 +206,10 @@ void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double
   buildReverse(n);
   reference_ = p.position;
   ++builds_;
+  // The previous list and the carry-over scratch are given back: between rebuilds the list costs
+  // its own size only (a rebuild allocates them anew; no step without a rebuild allocates).
+  release(oldStart_, oldPartner_, oldToNew_, carriedStart_, carriedPartner_, carriedOrder_, candidates_);
+  release(oldSliding_, oldRolling_, carriedSliding_, carriedRolling_);
 }
 
 void NeighbourList::buildReverse(std::size_t n) {

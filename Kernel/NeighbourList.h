@@ -31,6 +31,7 @@ class NeighbourList {
 
   std::size_t pairs() const { return partner.size(); }
   // The list as it stands (with its springs and reference positions), for restarts.
+  std::size_t memoryBytes() const;  // the list, its history and its scratch (capacity)
   void writeState(RestartWriter& w) const;
   void readState(RestartReader& r);
   std::size_t builds() const { return builds_; }

@@ -54,6 +54,20 @@ double ParticleStore::volume(std::size_t i) const {
   return 4.0 / 3.0 * M_PI * radius[i] * radius[i] * radius[i];
 }
 
+void ParticleStore::shrinkToFit() {
+  for (auto* v : {&position, &velocity, &angularVelocity, &force, &torque, &nonConservativeForce}) v->shrink_to_fit();
+  for (auto* v : {&radius, &mass, &inverseMass, &inverseInertia}) v->shrink_to_fit();
+  species.shrink_to_fit();
+  id.shrink_to_fit();
+}
+
+std::size_t ParticleStore::memoryBytes() const {
+  return sizeof(Vec3) * (position.capacity() + velocity.capacity() + angularVelocity.capacity() + force.capacity() +
+                         torque.capacity() + nonConservativeForce.capacity()) +
+         sizeof(double) * (radius.capacity() + mass.capacity() + inverseMass.capacity() + inverseInertia.capacity()) +
+         sizeof(std::uint32_t) * species.capacity() + sizeof(std::uint64_t) * id.capacity();
+}
+
 void ParticleStore::writeState(RestartWriter& w) const {
   w.put(position);
   w.put(velocity);

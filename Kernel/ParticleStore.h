@@ -40,6 +40,8 @@ class ParticleStore {
   std::uint64_t nextId() const { return nextId_; }
   void setNextId(std::uint64_t next) { nextId_ = next; }
   void clear();
+  std::size_t memoryBytes() const;  // held by the arrays (their capacity)
+  void shrinkToFit();               // gives back what the arrays hold beyond their size
   void writeState(RestartWriter& w) const;
   void readState(RestartReader& r);
 

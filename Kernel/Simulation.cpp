@@ -137,6 +137,7 @@ void Simulation::prepareOutput() {
 }
 
 void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
+  if (structureChanged_) particles_.shrinkToFit();  // particles were added: no growth slack kept
   box_.wrap(particles_);
   double range = 0.0;
   if (adhesion_) {
@@ -246,6 +247,32 @@ void Simulation::step() {
   for (auto& boundary : deletionBoundaries_) removeParticles(boundary->collect(particles_));
 }
 
+std::size_t Simulation::memoryBytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t total = particles_.memoryBytes() + neighbours_.memoryBytes() + bytes(dissipation_);
+  const PairForceBuffers& b = *pairBuffers_;
+  total += bytes(b.pairForce) + bytes(b.pairNonConservative) + bytes(b.pairTorqueJ) + bytes(b.ownForce) +
+           bytes(b.ownNonConservative) + bytes(b.ownTorque);
+  for (const WallContacts& wc : wallContacts_)
+    total += bytes(wc.particle) + bytes(wc.sliding) + bytes(wc.rolling) + bytes(wc.candidates) +
+             bytes(wc.nextParticle) + bytes(wc.nextSliding) + bytes(wc.nextRolling);
+  return total;
+}
+
+std::size_t Simulation::contactCount() const {
+  std::size_t count = 0;
+  for (const WallContacts& wc : wallContacts_) count += wc.particle.size();
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    for (std::uint32_t k = neighbours_.start[i]; k < neighbours_.start[i + 1]; ++k) {
+      const std::uint32_t j = neighbours_.partner[k];
+      const double reach = particles_.radius[i] + particles_.radius[j];
+      if ((particles_.position[i] - particles_.position[j] - box_.shift(neighbours_.image[k])).squaredNorm() <
+          reach * reach)
+        ++count;
+    }
+  return count;
+}
+
 EnergyBudget Simulation::energy() const {
   EnergyBudget e;
   const ParticleStore& p = particles_;
@@ -306,11 +333,12 @@ void Simulation::progress(bool force) {
   if (!force && now - lastProgress_ < std::chrono::seconds(5)) return;
   lastProgress_ = now;
   const double elapsed = std::chrono::duration<double>(now - wallStart_).count();
-  const double rate = elapsed > 0 ? steps_ / elapsed : 0.0;
+  const double rate = elapsed > 0 ? double(steps_ - loopStartSteps_) / elapsed : 0.0;
   const double left = rate > 0 ? std::max(0.0, std::min(expectedEndTime(), timeMax_) - time_) / timeStep_ / rate : 0.0;
-  std::cerr << driverName_ << " [" << phase() << "] t = " << std::setprecision(4) << time_ << " s of " << timeMax_
-            << " s, " << particles_.size() << " particles, " << std::setprecision(3) << rate << " steps/s, "
-            << "about " << std::setprecision(3) << left << " s left\n";
+  std::cerr << driverName_ << " [" << phase() << "] t = " << std::setprecision(4) << time_ << " s of "
+            << std::min(expectedEndTime(), timeMax_) << " s, " << particles_.size() << " particles, "
+            << std::setprecision(3) << rate << " steps/s (" << (elapsed > 0 ? (particleSteps_ - loopStartParticleSteps_) / elapsed : 0.0)
+            << " particle-steps/s), about " << left << " s left\n";
 }
 
 void Simulation::reportPairs(JsonObject& j) const {
@@ -394,6 +422,8 @@ void Simulation::start() {
 
 void Simulation::runLoop() {
   wallStart_ = lastProgress_ = std::chrono::steady_clock::now();
+  loopStartSteps_ = steps_;
+  loopStartParticleSteps_ = particleSteps_;
   std::string stopReason;
   try {
     while (time_ < timeMax_ - 0.5 * timeStep_ && continueSolve()) {

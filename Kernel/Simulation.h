@@ -100,6 +100,10 @@ class Simulation {
   EnergyBudget energy() const;
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   const NeighbourList& neighbourList() const { return neighbours_; }
+  // Memory held by the particle, contact and buffer arrays.
+  std::size_t memoryBytes() const;
+  // Contacts now (pairs and wall contacts that touch or attract).
+  std::size_t contactCount() const;
   const std::string& outputDirectory() const { return outputDirectory_; }
   const std::string& driverName() const { return driverName_; }
   std::mt19937_64& random() { return random_; }
@@ -195,6 +199,8 @@ class Simulation {
   double radiiForTimeStep_[3] = {0.0, 0.0, 0.0};
   double nextSnapshot_ = 0.0, nextEnergy_ = 0.0, nextRestart_ = 0.0, lastSnapshotTime_ = -1.0;
   double wallSecondsBefore_ = 0.0;  // spent before the restart this run resumed from
+  std::uint64_t loopStartSteps_ = 0;  // where this process's time loop began (for its rates)
+  double loopStartParticleSteps_ = 0.0;
   std::mt19937_64 random_;
   JsonObject summary_;
   std::unique_ptr<Hdf5Writer> output_;
