@@ -204,21 +204,44 @@ void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTab
   });
 }
 
-// Largest interaction range of any particle against a wall of species `wallSpecies`.
+// Largest interaction range against a wall of species `wallSpecies` of a particle of any species
+// up to radius `largestRadius` (the exact range is checked per contact).
 template <class Law>
-double wallRange(const ParticleStore& p, const SpeciesTable& table, std::uint32_t wallSpecies) {
+double wallRange(const SpeciesTable& table, std::uint32_t wallSpecies, double largestRadius) {
   double range = 0.0;
   if constexpr (Law::adhesion)
-    for (std::size_t i = 0; i < p.size(); ++i)
-      range = std::max(range, Law::range(table.pair(p.species[i], wallSpecies), p.radius[i]));
+    for (std::size_t a = 0; a < table.size(); ++a)
+      range = std::max(range, Law::range(table.pair(a, wallSpecies), largestRadius));
+  (void)table, (void)wallSpecies, (void)largestRadius;
   return range;
+}
+
+// The wall's contact candidates, searched in parallel chunks of slots and joined in slot order.
+inline void findWallContacts(const ParticleStore& p, const Wall& wall, double range, WallContacts& wc,
+                             ThreadPool& pool) {
+  constexpr std::size_t chunk = 4096;
+  const std::size_t n = p.size(), chunks = (n + chunk - 1) / chunk;
+  wc.candidates.clear();
+  if (chunks <= 1 || pool.size() == 1) {
+    wall.findContacts(p, range, wc.candidates);
+    return;
+  }
+  if (wc.chunkCandidates.size() < chunks) wc.chunkCandidates.resize(chunks);
+  pool.parallelFor(chunks, 1, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t c = first; c < last; ++c) {
+      wc.chunkCandidates[c].clear();
+      wall.findContacts(p, range, c * chunk, std::min(n, (c + 1) * chunk), wc.chunkCandidates[c]);
+    }
+  });
+  for (std::size_t c = 0; c < chunks; ++c)
+    wc.candidates.insert(wc.candidates.end(), wc.chunkCandidates[c].begin(), wc.chunkCandidates[c].end());
 }
 
 template <class Law>
 void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, WallContacts& wc,
-                   const SpeciesTable& table, double dt, double* dissipation, ForceTally& tally) {
-  wc.candidates.clear();
-  wall.findContacts(p, wallRange<Law>(p, table, wall.species), wc.candidates);
+                   const SpeciesTable& table, double dt, double largestRadius, double* dissipation, ForceTally& tally,
+                   ThreadPool& pool) {
+  findWallContacts(p, wall, wallRange<Law>(table, wall.species, largestRadius), wc, pool);
   wc.nextParticle.clear();
   wc.nextSliding.clear();
   wc.nextRolling.clear();
@@ -264,7 +287,7 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
 template <class Law>
 double storedContactEnergy(const ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table,
                            const PeriodicBox& box, const std::vector<const Wall*>& walls,
-                           std::vector<WallContacts>& wallContacts) {
+                           std::vector<WallContacts>& wallContacts, double largestRadius) {
   double e = 0.0;
   const Vec3 zero = Vec3::Zero();
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -279,7 +302,7 @@ double storedContactEnergy(const ParticleStore& p, const NeighbourList& nl, cons
   std::vector<WallContactCandidate> found;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     found.clear();
-    walls[w]->findContacts(p, wallRange<Law>(p, table, walls[w]->species), found);
+    walls[w]->findContacts(p, wallRange<Law>(table, walls[w]->species, largestRadius), found);
     const WallContacts& wc = wallContacts[w];
     std::size_t k = 0;
     for (const auto& c : found) {

@@ -24,10 +24,10 @@ void NeighbourList::configure(bool slidingHistory, bool rollingHistory) {
   if (!rolling_) rollingSpring.clear();
 }
 
-bool NeighbourList::needsRebuild(const ParticleStore& p) const {
+bool NeighbourList::needsRebuild(const ParticleStore& p, std::size_t first, std::size_t last) const {
   if (reference_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = first; i < last; ++i)
     if ((p.position[i] - reference_[i]).squaredNorm() > limit2) return true;
   return false;
 }

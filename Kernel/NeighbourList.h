@@ -21,7 +21,9 @@ class NeighbourList {
   double skin() const { return skin_; }
 
   // True once a particle has moved more than half the skin since the last build.
-  bool needsRebuild(const ParticleStore& p) const;
+  bool needsRebuild(const ParticleStore& p) const { return needsRebuild(p, 0, p.size()); }
+  // The same test for slots [first, last) only (the Kernel tests chunks in parallel).
+  bool needsRebuild(const ParticleStore& p, std::size_t first, std::size_t last) const;
 
   // Builds the list for the particles now in `p`. When slots changed since the last build,
   // newToOld[newSlot] gives the old slot of each particle kept (others were removed).

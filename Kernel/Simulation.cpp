@@ -1,6 +1,7 @@
 #include "Kernel/Simulation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -136,9 +137,52 @@ void Simulation::prepareOutput() {
   for (const auto& [key, text] : values.entries()) output_->setAttribute("/parameters", key, text);
 }
 
+void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
+  std::vector<std::uint32_t> oldToNew(particles_.size(), std::numeric_limits<std::uint32_t>::max());
+  for (std::size_t k = 0; k < newToOld.size(); ++k) oldToNew[newToOld[k]] = std::uint32_t(k);
+  dissipation_.resize(particles_.size(), 0.0);  // particles added since the last rebuild have none yet
+  std::vector<double> kept(newToOld.size());
+  for (std::size_t k = 0; k < newToOld.size(); ++k) kept[k] = dissipation_[newToOld[k]];
+  particles_.permute(newToOld);
+  dissipation_.swap(kept);
+  for (auto& wc : wallContacts_) wc.remap(oldToNew);
+}
+
+std::vector<std::uint32_t> Simulation::spatialOrder(double cellSize) const {
+  // particles sorted by the cell of a grid (x fastest), so that neighbours are near in memory
+  const ParticleStore& p = particles_;
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec3& x : p.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  long cells[3];
+  for (int a = 0; a < 3; ++a) cells[a] = std::max(1L, long((hi[a] - lo[a]) / cellSize) + 1);
+  std::vector<std::uint64_t> key(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    long c[3];
+    for (int a = 0; a < 3; ++a) c[a] = std::min(cells[a] - 1, long((p.position[i][a] - lo[a]) / cellSize));
+    key[i] = std::uint64_t(c[0] + cells[0] * (c[1] + cells[1] * c[2]));
+  }
+  std::vector<std::uint32_t> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key[a] < key[b]; });
+  return order;
+}
+
 void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
   if (structureChanged_) particles_.shrinkToFit();  // particles were added: no growth slack kept
   box_.wrap(particles_);
+  // every few rebuilds the particles are put in spatial order: a particle's partners then lie near
+  // it in memory (the order is a function of the state only, so results stay thread-independent)
+  std::vector<std::uint32_t> sorted;
+  if (!newToOld && particles_.size() >= sortMinimumParticles && neighbours_.builds() % sortEveryBuilds == 0) {
+    double rmax = 0.0;
+    for (double r : particles_.radius) rmax = std::max(rmax, r);
+    sorted = spatialOrder(2.0 * rmax);
+    reorder(sorted);
+    newToOld = &sorted;
+  }
   double range = 0.0;
   if (adhesion_) {
     double rmax = 0.0;
@@ -148,8 +192,14 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
         range = std::max(range, ReversibleAdhesion::range(species_.pair(a, b), 0.5 * rmax));
   }
   neighbours_.build(particles_, box_, range, newToOld);
+  updateLargestRadius();
   dissipation_.resize(particles_.size(), 0.0);
   structureChanged_ = false;
+}
+
+void Simulation::updateLargestRadius() {
+  largestRadius_ = 0.0;
+  for (double r : particles_.radius) largestRadius_ = std::max(largestRadius_, r);
 }
 
 void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
@@ -158,31 +208,24 @@ void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
   const std::size_t n = particles_.size();
   std::vector<bool> gone(n, false);
   for (std::uint32_t s : slots) gone[s] = true;
-  std::vector<std::uint32_t> newToOld, oldToNew(n, std::numeric_limits<std::uint32_t>::max());
-  std::vector<double> kept;
+  std::vector<std::uint32_t> newToOld;
   for (std::uint32_t i = 0; i < n; ++i) {
-    if (gone[i]) {
-      dissipationOfRemoved_ += dissipation_[i];
-      continue;
-    }
-    oldToNew[i] = std::uint32_t(newToOld.size());
-    newToOld.push_back(i);
-    kept.push_back(dissipation_[i]);
+    if (gone[i]) dissipationOfRemoved_ += dissipation_[i];
+    else newToOld.push_back(i);
   }
-  particles_.permute(newToOld);
-  dissipation_.swap(kept);
-  for (auto& wc : wallContacts_) wc.remap(oldToNew);
+  reorder(newToOld);
   rebuildNeighbours(&newToOld);
   energyOfRemoved_ += before - energy().mechanical();
 }
 
 void Simulation::computeForces() {
-  const std::size_t n = particles_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    particles_.force[i] = particles_.mass[i] * gravity_;
-    particles_.nonConservativeForce[i].setZero();
-    particles_.torque[i].setZero();
-  }
+  pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i) {
+      particles_.force[i] = particles_.mass[i] * gravity_;
+      particles_.nonConservativeForce[i].setZero();
+      particles_.torque[i].setZero();
+    }
+  });
   ForceTally tally;  // this step's largest overlap
   withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     using Law = decltype(law);
@@ -193,7 +236,7 @@ void Simulation::computeForces() {
       addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       addWallForces<Law>(particles_, *walls_[w], std::uint32_t(w), wallContacts_[w], species_, timeStep_,
-                         dissipation_.data(), tally);
+                         largestRadius_, dissipation_.data(), tally, *pool_);
   });
   if (tally.maxOverlapRatio > maxOverlapLimit_) {
     std::ostringstream msg;
@@ -237,7 +280,11 @@ void Simulation::step() {
   });
   time_ += dt;
   for (auto& w : walls_) w->moveTo(time_);
-  if (structureChanged_ || neighbours_.needsRebuild(particles_)) rebuildNeighbours();
+  std::atomic<bool> moved{structureChanged_};
+  pool_->parallelFor(n, 4096, [&](std::size_t first, std::size_t last, int) {
+    if (!moved.load(std::memory_order_relaxed) && neighbours_.needsRebuild(particles_, first, last)) moved = true;
+  });
+  if (moved) rebuildNeighbours();
   computeForces();
   pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
     for (std::size_t i = first; i < last; ++i) kick(i, 0.5 * dt);
@@ -285,7 +332,7 @@ EnergyBudget Simulation::energy() const {
   for (const auto& w : walls_) walls.push_back(w.get());
   auto& wallContacts = const_cast<std::vector<WallContacts>&>(wallContacts_);
   e.elastic = withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-    return storedContactEnergy<decltype(law)>(p, neighbours_, species_, box_, walls, wallContacts);
+    return storedContactEnergy<decltype(law)>(p, neighbours_, species_, box_, walls, wallContacts, largestRadius_);
   });
   e.dissipated = dissipationOfRemoved_;
   for (double d : dissipation_) e.dissipated += d;

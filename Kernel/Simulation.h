@@ -144,6 +144,11 @@ class Simulation {
   void resolveTimeStep();
   void prepareOutput();
   void rebuildNeighbours(const std::vector<std::uint32_t>* newToOld = nullptr);
+  void reorder(const std::vector<std::uint32_t>& newToOld);  // keeps these slots, in this order
+  std::vector<std::uint32_t> spatialOrder(double cellSize) const;
+  static constexpr std::size_t sortEveryBuilds = 10;
+  static constexpr std::size_t sortMinimumParticles = 1000;  // smaller scenes fit in cache anyway
+  void updateLargestRadius();
   void computeForces();
   void step();
   void kick(std::size_t i, double halfStep);
@@ -164,6 +169,7 @@ class Simulation {
   Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);
   bool sliding_ = false, rolling_ = false, adhesion_ = false;
   bool structureChanged_ = true;
+  double largestRadius_ = 0.0;  // of the particles at the last rebuild
 
   // options
   std::unique_ptr<Options> options_;

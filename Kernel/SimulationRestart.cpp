@@ -130,6 +130,7 @@ void Simulation::resume() {
     throw OptionError(std::string("option --restart: ") + e.what());
   }
   readRestart(*reader);
+  updateLargestRadius();  // as the last rebuild left it (the wall search range with adhesion)
   prepareOutput();
   for (auto& w : walls_) w->moveTo(time_);
 }

@@ -13,6 +13,7 @@ struct WallContacts {
   std::vector<Vec3> sliding, rolling;
   // this step's geometry and the next list, reused every step
   std::vector<WallContactCandidate> candidates;
+  std::vector<std::vector<WallContactCandidate>> chunkCandidates;  // of the parallel search
   std::vector<std::uint32_t> nextParticle;
   std::vector<Vec3> nextSliding, nextRolling;
 

@@ -32,10 +32,10 @@ class Scene : public Simulation {
   std::function<bool(Scene&)> proceed;
 
   // Runs until timeMax (or until proceed() says stop) with the Kernel options in `extra`. The
-  // output goes to /tmp/dpm-tests/<pid>/<name> and is deleted afterwards unless the environment
+  // output goes to dpm-tests/<pid>/<name> (below the working directory) and is deleted afterwards unless the environment
   // variable DPM_KEEP_TEST_OUTPUT is set.
   void run(const std::string& name, double timeMax, const std::vector<std::string>& extra = {}) {
-    const std::string folder = "/tmp/dpm-tests/" + std::to_string(::getpid());
+    const std::string folder = "dpm-tests/" + std::to_string(::getpid());
     std::vector<std::string> args{"test", "--out", folder + "/" + name, "--quiet", "--time-max", number(timeMax)};
     args.insert(args.end(), extra.begin(), extra.end());
     std::vector<const char*> argv;

@@ -47,7 +47,7 @@ struct Result {
 
 Result runWith(int threads) {
   FallingBed bed;
-  const std::string out = "/tmp/dpm-tests/threads" + std::to_string(threads);
+  const std::string out = "dpm-tests/threads" + std::to_string(threads);
   const std::string t = std::to_string(threads);
   const char* argv[] = {"FallingBed", "--out", out.c_str(), "--quiet", "--time-max", "2e-3", "--threads", t.c_str()};
   EXPECT_TRUE(bed.configure(8, argv));

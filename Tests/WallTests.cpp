@@ -184,7 +184,7 @@ class WallScene : public Simulation {
   EnergyBudget start;
 
   void runFor(const std::string& name, double timeMax) {
-    const std::string out = "/tmp/dpm-tests/walls-" + name, tmax = std::to_string(timeMax);
+    const std::string out = "dpm-tests/walls-" + name, tmax = std::to_string(timeMax);
     const char* argv[] = {"WallScene", "--out", out.c_str(), "--quiet", "--time-max", tmax.c_str()};
     ASSERT_TRUE(configure(6, argv));
     solve();

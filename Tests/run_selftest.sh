@@ -8,7 +8,8 @@ shift 3
 rm -rf "$out"
 "$driver" --out "$out" --quiet "$@"
 if [ "${DPM_REGENERATE_REFERENCE:-0}" = 1 ]; then
-  cp "$out/summary.json" "$reference"
+  # the output folder is machine-specific and not compared: keep it out of the stored reference
+  /usr/bin/python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); d["parameters"]["out"] = "(the test'"'"'s output folder)"; open(sys.argv[2], "w").write(json.dumps(d, indent=2) + "\n")' "$out/summary.json" "$reference"
   echo "regenerated $reference"
   exit 0
 fi

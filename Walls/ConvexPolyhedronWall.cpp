@@ -1,3 +1,4 @@
+#include <array>
 #include "Walls/ConvexPolyhedronWall.h"
 
 #include <Eigen/LU>
@@ -9,6 +10,8 @@ namespace dpm {
 
 void ConvexPolyhedronWall::addFace(const Vec3& outwardNormal, const Vec3& pointOnFace) {
   if (!(outwardNormal.norm() > 0.0)) throw std::invalid_argument("ConvexPolyhedronWall: a face normal is zero");
+  if (faces_.size() == maxFaces)
+    throw std::invalid_argument("ConvexPolyhedronWall: at most " + std::to_string(maxFaces) + " faces");
   const Vec3 n = outwardNormal.normalized();
   faces_.push_back({n, n.dot(pointOnFace)});
   lengthScale_ = std::max(lengthScale_, std::abs(faces_.back().offset));
@@ -131,13 +134,13 @@ double ConvexPolyhedronWall::signedDistance(const Vec3& x, Vec3& normalOut) cons
   return distanceFromSolid(y, s.data(), normalOut);
 }
 
-void ConvexPolyhedronWall::findContacts(const ParticleStore& p, double range,
+void ConvexPolyhedronWall::findContacts(const ParticleStore& p, double range, std::size_t first, std::size_t last,
                                         std::vector<WallContactCandidate>& out) const {
   const std::size_t nf = faces_.size();
   if (nf == 0) return;
-  std::vector<double> offset(nf), s(nf);  // offsets of the faces where the wall is now
+  std::array<double, maxFaces> offset, s;  // offsets of the faces where the wall is now
   for (std::size_t k = 0; k < nf; ++k) offset[k] = faces_[k].offset + faces_[k].normal.dot(displacement_);
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     const Vec3& x = p.position[i];
     const double reach = p.radius[i] + range;
     bool far = false;

@@ -12,12 +12,15 @@ namespace dpm {
 class ConvexPolyhedronWall : public Wall {
  public:
   // Adds the half-space on the inner side of the plane through pointOnFace.
+  static constexpr std::size_t maxFaces = 32;
   void addFace(const Vec3& outwardNormal, const Vec3& pointOnFace);
   // Front face x = frontX (normal +x), back face x = frontX - thickness (-x), bottom face z = gap
   // (-z), top face z = gap + height (+z); infinite along y.
   static ConvexPolyhedronWall blade(double frontX, double gap, double thickness, double height);
 
-  void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const override;
+  using Wall::findContacts;
+  void findContacts(const ParticleStore& p, double range, std::size_t first, std::size_t last,
+                    std::vector<WallContactCandidate>& out) const override;
   std::string name() const override { return "ConvexPolyhedronWall"; }
 
   // Distance of x from the solid in its current position (negative inside). normalOut: unit,

@@ -19,9 +19,10 @@ double CylinderWall::distance(const Vec3& x) const {
 // The contact point is where the particle's side puts it (the Kernel's arm R_i - overlap/2), i.e.
 // at radius_ - overlap/2 from the axis, so that the relative contact velocity is that of two
 // material points at the same place.
-void CylinderWall::findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const {
+void CylinderWall::findContacts(const ParticleStore& p, double range, std::size_t first, std::size_t last,
+                                std::vector<WallContactCandidate>& out) const {
   const Vec3 a = axisPoint(), w = spin();
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  for (std::size_t i = first; i < last; ++i) {
     const Vec3 r = p.position[i] - a;
     const Vec3 radial = r - axis_ * axis_.dot(r);
     const double reach = radius_ + p.radius[i] + range, d2 = radial.squaredNorm();

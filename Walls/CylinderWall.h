@@ -10,7 +10,9 @@ namespace dpm {
 class CylinderWall : public Wall {
  public:
   CylinderWall(const Vec3& axisPoint, const Vec3& axisDirection, double radius, double angularVelocity);
-  void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const override;
+  using Wall::findContacts;
+  void findContacts(const ParticleStore& p, double range, std::size_t first, std::size_t last,
+                    std::vector<WallContactCandidate>& out) const override;
   std::string name() const override { return "CylinderWall"; }
 
   Vec3 axisPoint() const { return axisOrigin_ + displacement_; }

@@ -8,7 +8,9 @@ class PlaneWall : public Wall {
  public:
   // A non-zero velocity is a constant translation from t = 0 (setTranslation(velocity, 0)).
   PlaneWall(const Vec3& normal, const Vec3& point, const Vec3& velocity = Vec3::Zero());
-  void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const override;
+  using Wall::findContacts;
+  void findContacts(const ParticleStore& p, double range, std::size_t first, std::size_t last,
+                    std::vector<WallContactCandidate>& out) const override;
   std::string name() const override { return "PlaneWall"; }
   const Vec3& normal() const { return normal_; }
   Vec3 point() const { return origin_ + displacement_; }

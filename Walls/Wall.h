@@ -32,7 +32,13 @@ class Wall {
  public:
   virtual ~Wall() = default;
   // Appends, in ascending slot order, every particle whose overlap exceeds -range.
-  virtual void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const = 0;
+  // Appends, in ascending slot order, the particles of slots [first, last) whose overlap exceeds
+  // -range (the Kernel searches chunks of slots in parallel and joins them in order).
+  virtual void findContacts(const ParticleStore& p, double range, std::size_t first, std::size_t last,
+                            std::vector<WallContactCandidate>& out) const = 0;
+  void findContacts(const ParticleStore& p, double range, std::vector<WallContactCandidate>& out) const {
+    findContacts(p, range, 0, p.size(), out);
+  }
   virtual std::string name() const = 0;
 
   // General prescribed translation: displacement(t) from the built position and its velocity(t).

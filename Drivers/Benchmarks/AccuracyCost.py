@@ -74,6 +74,8 @@ CG_WIDTHS = [20e-6, 40e-6, 80e-6]
 
 # Options the script sets itself; the ones a sweep varies are refused after -- for that sweep.
 ALWAYS_SET = ["--out", "--threads", "--seed", "--quiet", "--restart", "--help", "-h"]
+# Results whose seed-to-seed spread is reported and against which differences are marked.
+SPREAD_KEYS = ["mass_fraction", "cv", "max_overlap_ratio", "energy_balance_error"]
 SWEPT = {"time-step": ["--time-step-ratio", "--time-step"], "skin": ["--skin-ratio"],
          "cg": ["--cg-grid", "--cg-width"]}
 DRIVER_FLAGS = {"--force", "--quiet", "--help", "-h"}  # driver options without a value
@@ -430,7 +432,7 @@ def table_rows(sweep, rows, seeds_spread):
                 line.append(fmt(row["options"]["skin-ratio"]))
                 continue
             text = cell(row.get(key), kind)
-            if key in ("mass_fraction", "cv") and not row["reference"] and row.get("beyond_chaos", {}).get(key):
+            if key in SPREAD_KEYS and not row["reference"] and row.get("beyond_chaos", {}).get(key):
                 text += "*"
             line.append(text)
         body.append(line)
@@ -452,17 +454,20 @@ def markdown_table(header, body):
     return "\n".join(lines)
 
 
-def spread_text(s):
+def spread_text(s, shown):
     if not s:
         return "seed-to-seed spread: no other seeds run (--seeds none)"
     parts = []
-    for key, label, scale, unit in [("mass_fraction", "MF", 100, " %"), ("cv", "cv", 1, "")]:
+    for key, label, scale, unit in [("mass_fraction", "MF", 100, " %"), ("cv", "cv", 1, ""),
+                                    ("max_overlap_ratio", "max overlap", 1, ""),
+                                    ("energy_balance_error", "energy resid.", 1, "")]:
         sp = s.get(key)
-        if sp:
+        if sp and key in shown:
             vals = " / ".join(f"{v * scale:.3g}" for v in sp["values"])
             parts.append(f"{label} {vals}{unit} (range {sp['range'] * scale:.3g}{unit}, std {sp['std'] * scale:.3g}{unit})")
     return (f"seed-to-seed spread at the reference setting (seeds {', '.join(str(x) for x in s['seeds'])}): "
-            + "; ".join(parts) + ". '*': differs from the reference by more than that range.")
+            + "; ".join(parts) + ". '*': differs from the reference by more than that range (a hint, not a test: "
+            f"{len(s['seeds'])} seeds give only a rough range; rerun a marked setting with other seeds to be sure).")
 
 
 # ----------------------------------------------------------------------------------------------
@@ -543,13 +548,12 @@ def main(argv):
         sp = None
         if len(seed_rows) > 1:
             sp = {"seeds": [r["seed"] for r in seed_rows],
-                  "mass_fraction": spread([r.get("mass_fraction") for r in seed_rows]),
-                  "cv": spread([r.get("cv") for r in seed_rows])}
+                  **{key: spread([r.get(key) for r in seed_rows]) for key in SPREAD_KEYS}}
         for r in rows:
             if finite(r.get("cpu_seconds")) and finite(ref.get("cpu_seconds")) and ref["cpu_seconds"] > 0:
                 r["cost"] = r["cpu_seconds"] / ref["cpu_seconds"]
             marks = {}
-            for key in ("mass_fraction", "cv"):
+            for key in SPREAD_KEYS:
                 if sp and sp.get(key) and finite(r.get(key)) and finite(ref.get(key)):
                     r[f"{key}_minus_reference"] = r[key] - ref[key]
                     marks[key] = abs(r[key] - ref[key]) > sp[key]["range"]
@@ -563,7 +567,7 @@ def main(argv):
         spreads[sweep] = sp
         header, body = table_rows(sweep, rows, sp)
         title = f"{sweep} sweep, {args.scene} scene, {args.threads} thread(s)"
-        notes = [spread_text(sp)] + ([sp_note] if sp_note else [])
+        notes = [spread_text(sp, [c[2] for c in COLUMNS[sweep]])] + ([sp_note] if sp_note else [])
         if sweep != "cg":
             notes.append("cost: cpu seconds over those of the reference; energy resid.: summary energy_balance_error "
                          "(tool work - dissipated - change of kinetic, potential and elastic energy - removed, over the tool work)")
@@ -589,6 +593,11 @@ def main(argv):
     report["machine"] = {"nproc": os.cpu_count(), "cpu_model": cpu_model(), "load_average_start": list(load_start),
                          "load_average_end": list(os.getloadavg()), "nice": os.nice(0)}
     report["wall_seconds"] = time.time() - started
+    # the driver processes' own times, over the distinct runs (with --reuse: of the earlier runs too)
+    report["runs"] = len(done)
+    report["runs_process_seconds"] = sum(info["process_seconds"] for _, _, info in done.values())
+    report["runs_cpu_seconds"] = sum(info["cpu_seconds"] for _, _, info in done.values())
+    report["runs_reused"] = sum(1 for _, _, info in done.values() if info.get("reused"))
     write_atomically(os.path.join(out_dir, "summary.json"), json.dumps(clean(report), indent=1, allow_nan=False) + "\n")
     text = "\n\n".join(texts_plain)
     write_atomically(os.path.join(out_dir, "table.txt"), text + "\n")
