@@ -14,6 +14,9 @@ import subprocess
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from compare_summary import flatten  # noqa: E402  (one flattening for every summary comparison)
+
 SOURCE, BUILD = (os.path.abspath(a) for a in sys.argv[1:3])
 OUT = os.path.join(BUILD, "Tests", "study", "local-tiny")
 STUDY = [sys.executable, os.path.join(SOURCE, "Drivers", "Study", "study.py"), "--preset", "tiny", "--out", OUT]
@@ -31,15 +34,6 @@ def check(condition, message):
 def load_json(path):
     with open(path) as f:
         return json.load(f)
-
-
-def flatten(value, prefix=""):
-    if isinstance(value, dict):
-        out = {}
-        for key, item in value.items():
-            out.update(flatten(item, f"{prefix}.{key}" if prefix else key))
-        return out
-    return {prefix: value}
 
 
 def driver_pid(folder, timeout=120.0):
