@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "Kernel/EnergyBudget.h"
 #include "Kernel/NeighbourList.h"
 #include "Kernel/ThreadPool.h"
 #include "Kernel/WallContacts.h"
@@ -66,9 +67,12 @@ void sizeBuffer(std::vector<T>& v, std::size_t n) {
 
 // Per-pair results of the threaded pass, gathered afterwards in the serial summation order.
 struct PairForceBuffers {
-  std::vector<Vec3> pairForce, pairNonConservative, pairTorqueJ;  // per listed pair, as j receives them (negated forces)
-  std::vector<Vec3> ownForce, ownNonConservative, ownTorque;      // per particle: the sum over its own pairs
+  // per listed pair, as j receives them (forces negated)
+  std::vector<Vec3> pairForce, pairNonConservative, pairDamping, pairTorqueJ, pairRollingTorqueJ;
+  // per particle: the sum over its own pairs
+  std::vector<Vec3> ownForce, ownNonConservative, ownDamping, ownTorque, ownRollingTorque;
 };
+
 
 namespace detail {
 // Response of listed pair k = (i, partner[k]); false when the pair does not interact (its springs,
@@ -76,7 +80,7 @@ namespace detail {
 template <class Law>
 inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairParameters& pp, std::size_t i,
                          std::uint32_t k, const PeriodicBox& box, double dt, ContactResponse& resp,
-                         double& dissipated, ForceTally& tally) {
+                         double& dissipated, double& dissipatedRolling, ForceTally& tally) {
   const std::uint32_t j = nl.partner[k];
   const double ri = p.radius[i], rj = p.radius[j];
   const double sumR = ri + rj;
@@ -87,7 +91,7 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
   Vec3* sk = Law::sliding ? nl.slidingSpring.data() + k : nullptr;
   Vec3* rk = Law::rolling ? nl.rollingSpring.data() + k : nullptr;
   if (d2 >= reach * reach) {
-    if constexpr (Law::torques) dissipated += Law::release(pp, sk, rk);
+    if constexpr (Law::torques) dissipated += Law::release(pp, sk, rk, dissipatedRolling);
     return false;
   }
   const double d = std::sqrt(d2);
@@ -104,6 +108,7 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
   Law::respond(pp, g, dt, sk, rk, resp);
   dissipated += resp.dissipated;
+  dissipatedRolling += resp.dissipatedRolling;
   noteOverlap(g.overlap, std::min(ri, rj), std::uint32_t(i), j, false, tally);
   return true;
 }
@@ -112,30 +117,39 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
 // Serial pair pass: j's share is added as each pair is met, i's own sum once its pairs are done.
 template <class Law>
 void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box, double dt,
-                   double* dissipation, ForceTally& tally) {
+                   Dissipation& dissipation, ForceTally& tally) {
   const std::size_t ns = table.size();
   const PairParameters* pairs = table.pairData();
   for (std::size_t i = 0; i < p.size(); ++i) {
     const PairParameters* row = pairs + p.species[i] * ns;
-    Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), ti = Vec3::Zero();
-    double di = 0.0;
+    Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), fdi = Vec3::Zero(), ti = Vec3::Zero(), tri = Vec3::Zero();
+    double di = 0.0, dri = 0.0;
     for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
       ContactResponse resp;
-      if (!detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, tally)) continue;
+      if (!detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, dri, tally)) continue;
       fi += resp.force;
       p.force[j] -= resp.force;
       fnci += resp.nonConservativeForce;
       p.nonConservativeForce[j] -= resp.nonConservativeForce;
+      fdi += resp.dampingForce;
+      p.dampingForce[j] -= resp.dampingForce;
       if constexpr (Law::torques) {
         ti += resp.torqueI;
         p.torque[j] += resp.torqueJ;
       }
+      if constexpr (Law::rolling) {
+        tri += resp.rollingTorque;
+        p.rollingTorque[j] -= resp.rollingTorque;
+      }
     }
     p.force[i] += fi;
     p.nonConservativeForce[i] += fnci;
+    p.dampingForce[i] += fdi;
     if constexpr (Law::torques) p.torque[i] += ti;
-    dissipation[i] += di;
+    if constexpr (Law::rolling) p.rollingTorque[i] += tri;
+    dissipation.total[i] += di;
+    dissipation.rolling[i] += dri;
   }
 }
 
@@ -144,62 +158,79 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
 // ascending i; then its own sum).
 template <class Law>
 void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
-                           double dt, double* dissipation, ForceTally& tally, PairForceBuffers& b, ThreadPool& pool) {
+                           double dt, Dissipation& dissipation, ForceTally& tally, PairForceBuffers& b,
+                           ThreadPool& pool) {
   const std::size_t n = p.size(), ns = table.size();
   const PairParameters* pairs = table.pairData();
-  sizeBuffer(b.pairForce, nl.pairs());
-  sizeBuffer(b.pairNonConservative, nl.pairs());
-  sizeBuffer(b.ownForce, n);
-  sizeBuffer(b.ownNonConservative, n);
+  for (auto* v : {&b.pairForce, &b.pairNonConservative, &b.pairDamping}) sizeBuffer(*v, nl.pairs());
+  for (auto* v : {&b.ownForce, &b.ownNonConservative, &b.ownDamping}) sizeBuffer(*v, n);
   if constexpr (Law::torques) {
     sizeBuffer(b.pairTorqueJ, nl.pairs());
     sizeBuffer(b.ownTorque, n);
+  }
+  if constexpr (Law::rolling) {
+    sizeBuffer(b.pairRollingTorqueJ, nl.pairs());
+    sizeBuffer(b.ownRollingTorque, n);
   }
   std::vector<ForceTally> local(std::size_t(pool.size()), tally);
   pool.parallelFor(n, 256, [&](std::size_t first, std::size_t last, int worker) {
     ForceTally& mine = local[std::size_t(worker)];
     for (std::size_t i = first; i < last; ++i) {
       const PairParameters* row = pairs + p.species[i] * ns;
-      Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), ti = Vec3::Zero();
-      double di = 0.0;
+      Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), fdi = Vec3::Zero(), ti = Vec3::Zero(), tri = Vec3::Zero();
+      double di = 0.0, dri = 0.0;
       for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
         ContactResponse resp;
-        if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, mine)) {
+        if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, dri, mine)) {
           fi += resp.force;
           b.pairForce[k] = resp.force;
           fnci += resp.nonConservativeForce;
           b.pairNonConservative[k] = resp.nonConservativeForce;
+          fdi += resp.dampingForce;
+          b.pairDamping[k] = resp.dampingForce;
           if constexpr (Law::torques) {
             ti += resp.torqueI;
             b.pairTorqueJ[k] = resp.torqueJ;
           }
+          if constexpr (Law::rolling) {
+            tri += resp.rollingTorque;
+            b.pairRollingTorqueJ[k] = -resp.rollingTorque;
+          }
         } else {
           b.pairForce[k].setZero();
           b.pairNonConservative[k].setZero();
+          b.pairDamping[k].setZero();
           if constexpr (Law::torques) b.pairTorqueJ[k].setZero();
+          if constexpr (Law::rolling) b.pairRollingTorqueJ[k].setZero();
         }
       }
       b.ownForce[i] = fi;
       b.ownNonConservative[i] = fnci;
+      b.ownDamping[i] = fdi;
       if constexpr (Law::torques) b.ownTorque[i] = ti;
-      dissipation[i] += di;
+      if constexpr (Law::rolling) b.ownRollingTorque[i] = tri;
+      dissipation.total[i] += di;
+      dissipation.rolling[i] += dri;
     }
   });
   for (const ForceTally& t : local) tally.merge(t);
+  // each particle sums its shares as the serial pass does: as partner (ascending), then its own
+  auto gather = [&](std::vector<Vec3>& sum, const std::vector<Vec3>& pair, const std::vector<Vec3>& own,
+                    bool negated, std::size_t k) {
+    Vec3 f = sum[k];
+    for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) {
+      if (negated) f -= pair[nl.reversePair[r]];
+      else f += pair[nl.reversePair[r]];
+    }
+    sum[k] = f + own[k];
+  };
   pool.parallelFor(n, 512, [&](std::size_t first, std::size_t last, int) {
     for (std::size_t k = first; k < last; ++k) {
-      Vec3 f = p.force[k];
-      for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) f -= b.pairForce[nl.reversePair[r]];
-      p.force[k] = f + b.ownForce[k];
-      Vec3 fnc = p.nonConservativeForce[k];
-      for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r)
-        fnc -= b.pairNonConservative[nl.reversePair[r]];
-      p.nonConservativeForce[k] = fnc + b.ownNonConservative[k];
-      if constexpr (Law::torques) {
-        Vec3 t = p.torque[k];
-        for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) t += b.pairTorqueJ[nl.reversePair[r]];
-        p.torque[k] = t + b.ownTorque[k];
-      }
+      gather(p.force, b.pairForce, b.ownForce, true, k);
+      gather(p.nonConservativeForce, b.pairNonConservative, b.ownNonConservative, true, k);
+      gather(p.dampingForce, b.pairDamping, b.ownDamping, true, k);
+      if constexpr (Law::torques) gather(p.torque, b.pairTorqueJ, b.ownTorque, false, k);
+      if constexpr (Law::rolling) gather(p.rollingTorque, b.pairRollingTorqueJ, b.ownRollingTorque, false, k);
     }
   });
 }
@@ -239,8 +270,8 @@ inline void findWallContacts(const ParticleStore& p, const Wall& wall, double ra
 
 template <class Law>
 void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, WallContacts& wc,
-                   const SpeciesTable& table, double dt, double largestRadius, double* dissipation, ForceTally& tally,
-                   ThreadPool& pool) {
+                   const SpeciesTable& table, double dt, double largestRadius, Dissipation& dissipation,
+                   ForceTally& tally, ThreadPool& pool) {
   findWallContacts(p, wall, wallRange<Law>(table, wall.species, largestRadius), wc, pool);
   wc.nextParticle.clear();
   wc.nextSliding.clear();
@@ -248,8 +279,9 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
   std::size_t old = 0;
   auto releaseOld = [&](std::size_t k) {
     const std::uint32_t i = wc.particle[k];
-    dissipation[i] += Law::release(table.pair(p.species[i], wall.species), Law::sliding ? &wc.sliding[k] : nullptr,
-                                   Law::rolling ? &wc.rolling[k] : nullptr);
+    dissipation.total[i] += Law::release(table.pair(p.species[i], wall.species),
+                                         Law::sliding ? &wc.sliding[k] : nullptr,
+                                         Law::rolling ? &wc.rolling[k] : nullptr, dissipation.rolling[i]);
   };
   for (const WallContactCandidate& c : wc.candidates) {
     const std::uint32_t i = c.particle;
@@ -267,10 +299,15 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
     Law::respond(pp, g, dt, &sliding, &rolling, resp);
     p.force[i] += resp.force;
     p.nonConservativeForce[i] += resp.nonConservativeForce;
+    p.dampingForce[i] += resp.dampingForce;
     if constexpr (Law::torques) p.torque[i] += resp.torqueI;
-    // the kicks book the work on the particle; the wall's side of the contact moves too
-    dissipation[i] += resp.dissipated +
-                      (resp.nonConservativeForce.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
+    if constexpr (Law::rolling) p.rollingTorque[i] += resp.rollingTorque;
+    // the kicks book the work on the particle; the wall's side of the contact moves too (against a
+    // wall the torque on the wall is the rolling torque alone)
+    dissipation.total[i] += resp.dissipated +
+                            (resp.nonConservativeForce.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
+    dissipation.normal[i] += resp.dampingForce.dot(c.wallVelocity) * dt;
+    dissipation.rolling[i] += resp.dissipatedRolling - resp.torqueJ.dot(c.wallSpin) * dt;
     tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
     detail::noteOverlap(g.overlap, p.radius[i], i, wallIndex, true, tally);
     wc.nextParticle.push_back(i);

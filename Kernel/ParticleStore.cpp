@@ -22,6 +22,8 @@ std::size_t ParticleStore::add(const Vec3& x, const Vec3& v, double r, double de
   force.push_back(Vec3::Zero());
   torque.push_back(Vec3::Zero());
   nonConservativeForce.push_back(Vec3::Zero());
+  dampingForce.push_back(Vec3::Zero());
+  rollingTorque.push_back(Vec3::Zero());
   radius.push_back(r);
   mass.push_back(m);
   inverseMass.push_back(1.0 / m);
@@ -39,6 +41,8 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& newToOld) {
   keepSlots(force, newToOld, v3);
   keepSlots(torque, newToOld, v3);
   keepSlots(nonConservativeForce, newToOld, v3);
+  keepSlots(dampingForce, newToOld, v3);
+  keepSlots(rollingTorque, newToOld, v3);
   std::vector<double> d;
   keepSlots(radius, newToOld, d);
   keepSlots(mass, newToOld, d);
@@ -55,7 +59,8 @@ double ParticleStore::volume(std::size_t i) const {
 }
 
 void ParticleStore::shrinkToFit() {
-  for (auto* v : {&position, &velocity, &angularVelocity, &force, &torque, &nonConservativeForce}) v->shrink_to_fit();
+  for (auto* v : {&position, &velocity, &angularVelocity, &force, &torque, &nonConservativeForce, &dampingForce,
+                  &rollingTorque}) v->shrink_to_fit();
   for (auto* v : {&radius, &mass, &inverseMass, &inverseInertia}) v->shrink_to_fit();
   species.shrink_to_fit();
   id.shrink_to_fit();
@@ -63,7 +68,8 @@ void ParticleStore::shrinkToFit() {
 
 std::size_t ParticleStore::memoryBytes() const {
   return sizeof(Vec3) * (position.capacity() + velocity.capacity() + angularVelocity.capacity() + force.capacity() +
-                         torque.capacity() + nonConservativeForce.capacity()) +
+                         torque.capacity() + nonConservativeForce.capacity() + dampingForce.capacity() +
+                         rollingTorque.capacity()) +
          sizeof(double) * (radius.capacity() + mass.capacity() + inverseMass.capacity() + inverseInertia.capacity()) +
          sizeof(std::uint32_t) * species.capacity() + sizeof(std::uint64_t) * id.capacity();
 }
@@ -75,6 +81,8 @@ void ParticleStore::writeState(RestartWriter& w) const {
   w.put(force);
   w.put(torque);
   w.put(nonConservativeForce);
+  w.put(dampingForce);
+  w.put(rollingTorque);
   w.put(radius);
   w.put(mass);
   w.put(inverseMass);
@@ -91,6 +99,8 @@ void ParticleStore::readState(RestartReader& r) {
   r.get(force);
   r.get(torque);
   r.get(nonConservativeForce);
+  r.get(dampingForce);
+  r.get(rollingTorque);
   r.get(radius);
   r.get(mass);
   r.get(inverseMass);
@@ -107,6 +117,8 @@ void ParticleStore::clear() {
   force.clear();
   torque.clear();
   nonConservativeForce.clear();
+  dampingForce.clear();
+  rollingTorque.clear();
   radius.clear();
   mass.clear();
   inverseMass.clear();

@@ -18,6 +18,8 @@ class ParticleStore {
   std::vector<Vec3> force;
   std::vector<Vec3> torque;
   std::vector<Vec3> nonConservativeForce;  // dashpot and friction part of `force` (energy bookkeeping)
+  std::vector<Vec3> dampingForce;          // its normal-dashpot part
+  std::vector<Vec3> rollingTorque;         // the rolling-friction part of `torque`
   std::vector<double> radius;
   std::vector<double> mass;
   std::vector<double> inverseMass;

@@ -140,11 +140,9 @@ void Simulation::prepareOutput() {
 void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
   std::vector<std::uint32_t> oldToNew(particles_.size(), std::numeric_limits<std::uint32_t>::max());
   for (std::size_t k = 0; k < newToOld.size(); ++k) oldToNew[newToOld[k]] = std::uint32_t(k);
-  dissipation_.resize(particles_.size(), 0.0);  // particles added since the last rebuild have none yet
-  std::vector<double> kept(newToOld.size());
-  for (std::size_t k = 0; k < newToOld.size(); ++k) kept[k] = dissipation_[newToOld[k]];
+  dissipation_.resize(particles_.size());  // particles added since the last rebuild have none yet
+  dissipation_.keep(newToOld);
   particles_.permute(newToOld);
-  dissipation_.swap(kept);
   for (auto& wc : wallContacts_) wc.remap(oldToNew);
 }
 
@@ -193,7 +191,7 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
   }
   neighbours_.build(particles_, box_, range, newToOld);
   updateLargestRadius();
-  dissipation_.resize(particles_.size(), 0.0);
+  dissipation_.resize(particles_.size());
   structureChanged_ = false;
 }
 
@@ -209,10 +207,8 @@ void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
   std::vector<bool> gone(n, false);
   for (std::uint32_t s : slots) gone[s] = true;
   std::vector<std::uint32_t> newToOld;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    if (gone[i]) dissipationOfRemoved_ += dissipation_[i];
-    else newToOld.push_back(i);
-  }
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (!gone[i]) newToOld.push_back(i);
   reorder(newToOld);
   rebuildNeighbours(&newToOld);
   energyOfRemoved_ += before - energy().mechanical();
@@ -223,20 +219,22 @@ void Simulation::computeForces() {
     for (std::size_t i = first; i < last; ++i) {
       particles_.force[i] = particles_.mass[i] * gravity_;
       particles_.nonConservativeForce[i].setZero();
+      particles_.dampingForce[i].setZero();
       particles_.torque[i].setZero();
+      particles_.rollingTorque[i].setZero();
     }
   });
   ForceTally tally;  // this step's largest overlap
   withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     using Law = decltype(law);
     if (threads_ > 1)
-      addPairForcesThreaded<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally,
+      addPairForcesThreaded<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_, tally,
                                  *pairBuffers_, *pool_);
     else
-      addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_.data(), tally);
+      addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_, tally);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       addWallForces<Law>(particles_, *walls_[w], std::uint32_t(w), wallContacts_[w], species_, timeStep_,
-                         largestRadius_, dissipation_.data(), tally, *pool_);
+                         largestRadius_, dissipation_, tally, *pool_);
   });
   if (tally.maxOverlapRatio > maxOverlapLimit_) {
     std::ostringstream msg;
@@ -265,8 +263,10 @@ void Simulation::kick(std::size_t i, double halfStep) {
   p.velocity[i] += (halfStep * p.inverseMass[i]) * p.force[i];
   p.angularVelocity[i] += (halfStep * p.inverseInertia[i]) * p.torque[i];
   // work of the dashpot and friction forces and of the torques, as the kick changes the kinetic energy
-  dissipation_[i] -= 0.5 * halfStep *
-                     (p.nonConservativeForce[i].dot(v0 + p.velocity[i]) + p.torque[i].dot(w0 + p.angularVelocity[i]));
+  const Vec3 vSum = v0 + p.velocity[i], wSum = w0 + p.angularVelocity[i];
+  dissipation_.total[i] -= 0.5 * halfStep * (p.nonConservativeForce[i].dot(vSum) + p.torque[i].dot(wSum));
+  dissipation_.normal[i] -= 0.5 * halfStep * p.dampingForce[i].dot(vSum);
+  dissipation_.rolling[i] -= 0.5 * halfStep * p.rollingTorque[i].dot(wSum);
 }
 
 void Simulation::step() {
@@ -296,7 +296,8 @@ void Simulation::step() {
 
 std::size_t Simulation::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t total = particles_.memoryBytes() + neighbours_.memoryBytes() + bytes(dissipation_);
+  std::size_t total = particles_.memoryBytes() + neighbours_.memoryBytes() + bytes(dissipation_.total) + bytes(dissipation_.normal) +
+                      bytes(dissipation_.rolling);
   const PairForceBuffers& b = *pairBuffers_;
   total += bytes(b.pairForce) + bytes(b.pairNonConservative) + bytes(b.pairTorqueJ) + bytes(b.ownForce) +
            bytes(b.ownNonConservative) + bytes(b.ownTorque);
@@ -334,8 +335,14 @@ EnergyBudget Simulation::energy() const {
   e.elastic = withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     return storedContactEnergy<decltype(law)>(p, neighbours_, species_, box_, walls, wallContacts, largestRadius_);
   });
-  e.dissipated = dissipationOfRemoved_;
-  for (double d : dissipation_) e.dissipated += d;
+  e.dissipated = dissipation_.removed[0];
+  e.dissipatedNormal = dissipation_.removed[1];
+  e.dissipatedRolling = dissipation_.removed[2];
+  for (std::size_t i = 0; i < dissipation_.total.size(); ++i) {
+    e.dissipated += dissipation_.total[i];
+    e.dissipatedNormal += dissipation_.normal[i];
+    e.dissipatedRolling += dissipation_.rolling[i];
+  }
   e.wallWork = wallWork_;
   e.removed = energyOfRemoved_;
   return e;
@@ -369,9 +376,9 @@ void Simulation::writeEnergySample() {
   const EnergyBudget e = energy();
   output_->appendSeries("energy",
                         {"time", "translational", "rotational", "gravitational", "elastic", "dissipated", "wall_work",
-                         "removed", "balance"},
+                         "removed", "balance", "dissipated_normal", "dissipated_sliding", "dissipated_rolling"},
                         {time_, e.translational, e.rotational, e.gravitational, e.elastic, e.dissipated, e.wallWork,
-                         e.removed, e.balance()});
+                         e.removed, e.balance(), e.dissipatedNormal, e.dissipatedSliding(), e.dissipatedRolling});
 }
 
 void Simulation::progress(bool force) {
@@ -426,6 +433,8 @@ void Simulation::writeSummary(double wallSeconds, const std::string& stopReason)
   energyJson.set("translational", e.translational).set("rotational", e.rotational);
   energyJson.set("gravitational", e.gravitational).set("elastic", e.elastic);
   energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork).set("removed", e.removed);
+  energyJson.set("dissipated_normal", e.dissipatedNormal).set("dissipated_sliding", e.dissipatedSliding());
+  energyJson.set("dissipated_rolling", e.dissipatedRolling);
   j.set("energy", energyJson);
   // residual of the budget (walls' work - dissipated - change of kinetic, potential and elastic
   // energy - what deleted particles carried off) over the work put in (the dissipated energy when

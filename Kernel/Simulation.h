@@ -197,8 +197,7 @@ class Simulation {
   std::uint64_t maxOverlapParticle_ = 0;
   std::string maxOverlapPartner_ = "none";
   double wallWork_ = 0.0;
-  std::vector<double> dissipation_;  // per particle slot, accumulated over the run
-  double dissipationOfRemoved_ = 0.0;
+  Dissipation dissipation_;  // per particle slot, accumulated over the run
   double energyOfRemoved_ = 0.0;  // mechanical energy the removed particles took with them
   double balanceAtStart_ = 0.0;   // EnergyBudget::balance() at t = 0
   bool radiiGiven_ = false;

@@ -40,7 +40,7 @@ void Simulation::writeRestart(const std::string& path) const {
   const double wallSeconds =
       wallSecondsBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
   for (double v : {time_, particleSteps_, timeStep_, maxOverlapRatio_, maxOverlapTime_, wallWork_, balanceAtStart_,
-                   dissipationOfRemoved_, energyOfRemoved_, nextSnapshot_, nextEnergy_, nextRestart_,
+                   dissipation_.removed[0], dissipation_.removed[1], dissipation_.removed[2], energyOfRemoved_, nextSnapshot_, nextEnergy_, nextRestart_,
                    lastSnapshotTime_, wallSeconds})
     w.put(v);
   w.put(std::uint64_t(steps_));
@@ -51,7 +51,9 @@ void Simulation::writeRestart(const std::string& path) const {
   rng << random_;
   w.put(rng.str());
   particles_.writeState(w);
-  w.put(dissipation_);
+  w.put(dissipation_.total);
+  w.put(dissipation_.normal);
+  w.put(dissipation_.rolling);
   neighbours_.writeState(w);
   w.put(std::uint64_t(wallContacts_.size()));
   for (const WallContacts& wc : wallContacts_) {
@@ -85,7 +87,8 @@ void Simulation::readRestart(RestartReader& r) {
                                          : ", this run has " + it->second));
   }
   double* scalars[] = {&time_, &particleSteps_, &timeStep_, &maxOverlapRatio_, &maxOverlapTime_, &wallWork_, &balanceAtStart_,
-                       &dissipationOfRemoved_, &energyOfRemoved_, &nextSnapshot_, &nextEnergy_, &nextRestart_,
+                       &dissipation_.removed[0], &dissipation_.removed[1], &dissipation_.removed[2],
+                       &energyOfRemoved_, &nextSnapshot_, &nextEnergy_, &nextRestart_,
                        &lastSnapshotTime_, &wallSecondsBefore_};
   const double timeStep = timeStep_;
   for (double* v : scalars) *v = r.getDouble();
@@ -100,7 +103,9 @@ void Simulation::readRestart(RestartReader& r) {
   std::istringstream rng(r.getString());
   rng >> random_;
   particles_.readState(r);
-  r.get(dissipation_);
+  r.get(dissipation_.total);
+  r.get(dissipation_.normal);
+  r.get(dissipation_.rolling);
   neighbours_.readState(r);
   if (r.getUint() != wallContacts_.size())
     throw std::runtime_error("restart file '" + r.path() + "': the scene has another number of walls");

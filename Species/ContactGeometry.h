@@ -22,9 +22,12 @@ struct ContactGeometry {
 struct ContactResponse {
   Vec3 force = Vec3::Zero();                 // on i; j receives -force
   Vec3 nonConservativeForce = Vec3::Zero();  // the dashpot and friction part of `force`
+  Vec3 dampingForce = Vec3::Zero();          // its normal-dashpot part (the rest is sliding friction)
   Vec3 torqueI = Vec3::Zero();
   Vec3 torqueJ = Vec3::Zero();
+  Vec3 rollingTorque = Vec3::Zero();         // the rolling part of torqueI (j receives -rollingTorque)
   double dissipated = 0.0;
+  double dissipatedRolling = 0.0;            // the rolling springs' part of `dissipated`
 };
 
 }  // namespace dpm

@@ -35,27 +35,31 @@ struct ContactLaw {
     double normalForce = repulsive;
     if constexpr (adhesion) normalForce += ReversibleAdhesion::force(p, g.overlap, g.effectiveRadius);
     r.force = normalForce * g.normal;
-    r.nonConservativeForce = LinearViscoelastic::dampingForce(p, g) * g.normal;
+    r.dampingForce = LinearViscoelastic::dampingForce(p, g) * g.normal;
+    r.nonConservativeForce = r.dampingForce;
     if (g.overlap <= 0.0) {  // adhesion range only: no friction, the springs relax
-      r.dissipated += release(p, slidingSpring, rollingSpring);
+      r.dissipated += release(p, slidingSpring, rollingSpring, r.dissipatedRolling);
       return;
     }
     if constexpr (sliding) SlidingFriction::apply(p, g, repulsive, dt, *slidingSpring, r);
     if constexpr (rolling) RollingFriction::apply(p, g, repulsive, dt, *rollingSpring, r);
   }
 
-  // Drops the history of a pair that no longer interacts; returns the spring energy lost.
-  static double release(const PairParameters& p, Vec3* slidingSpring, Vec3* rollingSpring) {
+  // Drops the history of a pair that no longer interacts; returns the spring energy lost and adds
+  // the rolling spring's share of it to `rollingPart`.
+  static double release(const PairParameters& p, Vec3* slidingSpring, Vec3* rollingSpring, double& rollingPart) {
     double e = 0.0;
     if constexpr (sliding) {
       e += SlidingFriction::energy(p, *slidingSpring);
       slidingSpring->setZero();
     }
     if constexpr (rolling) {
-      e += RollingFriction::energy(p, *rollingSpring);
+      const double r = RollingFriction::energy(p, *rollingSpring);
+      e += r;
+      rollingPart += r;
       rollingSpring->setZero();
     }
-    (void)p, (void)slidingSpring, (void)rollingSpring;
+    (void)p, (void)slidingSpring, (void)rollingSpring, (void)rollingPart;
     return e;
   }
 

@@ -16,11 +16,15 @@ struct RollingFriction {
                     Vec3& spring, ContactResponse& r) {
     const double a = arm(g.effectiveRadius);
     const Vec3 rollingVelocity = a * g.relativeSpin.cross(g.normal);
+    double released = 0.0;
     const Vec3 f = TangentialSpring::advance(p.rollingStiffness, p.rollingDamping, p.rollingFriction, repulsiveForce,
-                                             g.normal, rollingVelocity, dt, spring, r.dissipated);
+                                             g.normal, rollingVelocity, dt, spring, released);
+    r.dissipated += released;
+    r.dissipatedRolling += released;
     const Vec3 torque = a * g.normal.cross(f);
     r.torqueI += torque;
     r.torqueJ -= torque;
+    r.rollingTorque += torque;
   }
   static double energy(const PairParameters& p, const Vec3& spring) {
     return 0.5 * p.rollingStiffness * spring.squaredNorm();

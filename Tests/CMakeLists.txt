@@ -78,3 +78,8 @@ add_test(NAME badinput.RefusedWithMessages
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py ${PROJECT_BINARY_DIR}/Drivers
                  ${CMAKE_CURRENT_BINARY_DIR}/badinput)
 add_test(NAME benchmark.AccuracyCostTiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_cost_test.py ${PROJECT_SOURCE_DIR}/Drivers/Benchmarks/AccuracyCost.py $<TARGET_FILE:BladeSpreading> ${CMAKE_CURRENT_BINARY_DIR}/benchmark/accuracy_cost)
+
+# The dissipated energy split by cause (normal dashpot, sliding, rolling) against closed forms.
+add_test(NAME energy.DissipationByCause
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dissipation_channels.py ${PROJECT_BINARY_DIR}/Drivers
+                 ${CMAKE_CURRENT_BINARY_DIR}/dissipation)
