@@ -84,7 +84,8 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
   const std::uint32_t j = nl.partner[k];
   const double ri = p.radius[i], rj = p.radius[j];
   const double sumR = ri + rj;
-  const double reff = ri * rj / sumR;
+  // R_eff is needed before the reach test only for the adhesion range
+  const double reff = Law::adhesion ? ri * rj / sumR : 0.0;
   const Vec3 r = p.position[i] - p.position[j] - box.shift(nl.image[k]);
   const double d2 = r.squaredNorm();
   const double reach = sumR + Law::range(pp, reff);
@@ -98,7 +99,7 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
   ContactGeometry g;
   g.normal = r / d;
   g.overlap = sumR - d;
-  g.effectiveRadius = reff;
+  g.effectiveRadius = Law::adhesion ? reff : ri * rj / sumR;
   const Vec3 vrel = p.velocity[i] - p.velocity[j];
   g.overlapRate = -vrel.dot(g.normal);
   g.armI = ri - 0.5 * g.overlap;

@@ -16,6 +16,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from compare_summary import flatten  # noqa: E402  (one flattening for every summary comparison)
+from driver_process import find_driver  # noqa: E402
 
 SOURCE, BUILD = (os.path.abspath(a) for a in sys.argv[1:3])
 OUT = os.path.join(BUILD, "Tests", "study", "local-tiny")
@@ -37,18 +38,10 @@ def load_json(path):
 
 
 def driver_pid(folder, timeout=120.0):
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        for pid in filter(str.isdigit, os.listdir("/proc")):
-            try:
-                with open(f"/proc/{pid}/cmdline", "rb") as f:
-                    argv = f.read().split(b"\0")
-            except OSError:
-                continue
-            if b"--run-case" not in argv and folder.encode() in argv:
-                return int(pid)
-        time.sleep(0.05)
-    check(False, f"no driver started for {folder}")
+    pid = find_driver(folder, timeout)
+    if pid is None:
+        check(False, f"no driver started for {folder}")
+    return pid
 
 
 def cpu_seconds(pid):

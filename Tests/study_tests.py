@@ -20,6 +20,8 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(SOURCE, "Drivers", "Study"))
 import slurm_backend  # noqa: E402
 import study_file  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from driver_process import find_driver  # noqa: E402
 
 STUDY = [sys.executable, os.path.join(SOURCE, "Drivers", "Study", "study.py")]
 FAKE = os.path.join(SOURCE, "Tests", "study_fake_driver.py")
@@ -275,18 +277,10 @@ class SlurmScript(Folder):
 
 def wait_for_driver(folder, timeout=30.0):
     """The pid of the driver process writing into folder (found in /proc)."""
-    end = time.monotonic() + timeout
-    while time.monotonic() < end:
-        for pid in filter(str.isdigit, os.listdir("/proc")):
-            try:
-                with open(f"/proc/{pid}/cmdline", "rb") as f:
-                    argv = f.read().split(b"\0")
-            except OSError:
-                continue
-            if b"--run-case" not in argv and folder.encode() in argv:
-                return int(pid)
-        time.sleep(0.05)
-    raise AssertionError(f"no driver started for {folder}")
+    pid = find_driver(folder, timeout)
+    if pid is None:
+        raise AssertionError(f"no driver started for {folder}")
+    return pid
 
 
 if __name__ == "__main__":

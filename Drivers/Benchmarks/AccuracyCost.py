@@ -380,26 +380,15 @@ def cpu_model():
 # ----------------------------------------------------------------------------------------------
 # tables
 
+CELL_FORMATS = {"pct": lambda v: f"{100 * v:.2f}", "e3": lambda v: f"{v:.3g}", "e2": lambda v: f"{v:.2e}",
+                "g4": lambda v: f"{v:.4g}", "f3": lambda v: f"{v:.3f}", "f1": lambda v: f"{v:.1f}",
+                "int": lambda v: f"{int(v)}", "um": lambda v: f"{v * 1e6:g}"}
+
+
 def cell(value, kind):
     if value is None or (isinstance(value, float) and not math.isfinite(value)):
         return "-"
-    if kind == "pct":
-        return f"{100 * value:.2f}"
-    if kind == "e3":
-        return f"{value:.3g}"
-    if kind == "e2":
-        return f"{value:.2e}"
-    if kind == "g4":
-        return f"{value:.4g}"
-    if kind == "f3":
-        return f"{value:.3f}"
-    if kind == "f1":
-        return f"{value:.1f}"
-    if kind == "int":
-        return f"{int(value)}"
-    if kind == "um":
-        return f"{value * 1e6:g}"
-    return str(value)
+    return CELL_FORMATS.get(kind, str)(value)
 
 
 COLUMNS = {
