@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "Kernel/EnergyBudget.h"
+#include "Kernel/ForceTally.h"
 #include "Kernel/NeighbourList.h"
 #include "Kernel/ThreadPool.h"
 #include "Kernel/WallContacts.h"
@@ -13,29 +14,15 @@
 
 namespace dpm {
 
-struct ForceTally {
-  double maxOverlapRatio = 0.0;  // largest overlap over the smaller diameter of its pair
-  std::uint32_t maxOverlapI = 0, maxOverlapJ = 0;  // its slots (J: the wall's index when a wall)
-  bool maxOverlapAtWall = false;
-  double wallWork = 0.0;         // work done by the walls on the particles during the step
-
-  // Keeps the larger maximum; of equal ones the lower slot, as the serial pass would.
-  void merge(const ForceTally& other) {
-    if (other.maxOverlapRatio > maxOverlapRatio ||
-        (other.maxOverlapRatio == maxOverlapRatio && other.maxOverlapI < maxOverlapI)) {
-      maxOverlapRatio = other.maxOverlapRatio;
-      maxOverlapI = other.maxOverlapI;
-      maxOverlapJ = other.maxOverlapJ;
-      maxOverlapAtWall = other.maxOverlapAtWall;
-    }
-  }
-};
-
 namespace detail {
 inline void noteOverlap(double overlap, double smallerRadius, std::uint32_t i, std::uint32_t j, bool wall,
                         ForceTally& tally) {
-  if (overlap > tally.maxOverlapRatio * 2.0 * smallerRadius) {
-    tally.maxOverlapRatio = overlap / (2.0 * smallerRadius);
+  // a cheap test with a margin first; then the ratio itself decides (the first of equal ones is
+  // kept, as merge() does, so the result does not depend on how the work was split)
+  if (overlap < tally.maxOverlapRatio * smallerRadius * (2.0 - 1e-9)) return;
+  const double ratio = overlap / (2.0 * smallerRadius);
+  if (ratio > tally.maxOverlapRatio) {
+    tally.maxOverlapRatio = ratio;
     tally.maxOverlapI = i;
     tally.maxOverlapJ = j;
     tally.maxOverlapAtWall = wall;
@@ -65,14 +52,14 @@ void sizeBuffer(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
-// Per-pair results of the threaded pass, gathered afterwards in the serial summation order.
-struct PairForceBuffers {
-  // per listed pair, as j receives them (forces negated)
-  std::vector<Vec3> pairForce, pairNonConservative, pairDamping, pairTorqueJ, pairRollingTorqueJ;
-  // per particle: the sum over its own pairs
-  std::vector<Vec3> ownForce, ownNonConservative, ownDamping, ownTorque, ownRollingTorque;
+// What a crossing pair gives its partner (as the partner receives it), summed after the block pass.
+struct PartnerShare {
+  Vec3 force, nonConservative, damping, torque, rollingTorque;
 };
-
+struct PairPassScratch {
+  std::vector<PartnerShare> shares;  // one per crossing pair
+  std::vector<ForceTally> tallies;   // one per worker
+};
 
 namespace detail {
 // Response of listed pair k = (i, partner[k]); false when the pair does not interact (its springs,
@@ -115,125 +102,91 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
 }
 }  // namespace detail
 
-// Serial pair pass: j's share is added as each pair is met, i's own sum once its pairs are done.
+// Adds to particle j its shares of the crossing pairs (ascending), once the pair pass is done.
 template <class Law>
-void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box, double dt,
-                   Dissipation& dissipation, ForceTally& tally) {
-  const std::size_t ns = table.size();
-  const PairParameters* pairs = table.pairData();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const PairParameters* row = pairs + p.species[i] * ns;
-    Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), fdi = Vec3::Zero(), ti = Vec3::Zero(), tri = Vec3::Zero();
-    double di = 0.0, dri = 0.0;
-    for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      const std::uint32_t j = nl.partner[k];
-      ContactResponse resp;
-      if (!detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, dri, tally)) continue;
-      fi += resp.force;
-      p.force[j] -= resp.force;
-      fnci += resp.nonConservativeForce;
-      p.nonConservativeForce[j] -= resp.nonConservativeForce;
-      fdi += resp.dampingForce;
-      p.dampingForce[j] -= resp.dampingForce;
-      if constexpr (Law::torques) {
-        ti += resp.torqueI;
-        p.torque[j] += resp.torqueJ;
-      }
-      if constexpr (Law::rolling) {
-        tri += resp.rollingTorque;
-        p.rollingTorque[j] -= resp.rollingTorque;
-      }
-    }
-    p.force[i] += fi;
-    p.nonConservativeForce[i] += fnci;
-    p.dampingForce[i] += fdi;
-    if constexpr (Law::torques) p.torque[i] += ti;
-    if constexpr (Law::rolling) p.rollingTorque[i] += tri;
-    dissipation.total[i] += di;
-    dissipation.rolling[i] += dri;
+inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const PairPassScratch& scratch,
+                              std::size_t j) {
+  const std::uint32_t r0 = nl.crossingToStart[j], r1 = nl.crossingToStart[j + 1];
+  if (r0 == r1) return;
+  Vec3 f = p.force[j], fnc = p.nonConservativeForce[j], fd = p.dampingForce[j], t = p.torque[j],
+       tr = p.rollingTorque[j];
+  for (std::uint32_t r = r0; r < r1; ++r) {
+    const PartnerShare& s = scratch.shares[nl.crossingTo[r]];
+    f += s.force;
+    fnc += s.nonConservative;
+    fd += s.damping;
+    if constexpr (Law::torques) t += s.torque;
+    if constexpr (Law::rolling) tr += s.rollingTorque;
   }
+  p.force[j] = f;
+  p.nonConservativeForce[j] = fnc;
+  p.dampingForce[j] = fd;
+  if constexpr (Law::torques) p.torque[j] = t;
+  if constexpr (Law::rolling) p.rollingTorque[j] = tr;
 }
 
-// Threaded pair pass with the serial pass's result to the bit: pairs are evaluated in parallel
-// into per-pair buffers, then every particle sums its shares in the serial order (as partner j,
-// ascending i; then its own sum).
+// The pair pass, block by block in parallel. The forces on a particle are summed in one fixed
+// order, whatever the number of threads: its share of each pair with a lower slot of its own
+// block (ascending), its own pairs (partners ascending), then (after the walls) its shares of the
+// crossing pairs, added by addCrossingShares.
 template <class Law>
-void addPairForcesThreaded(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
-                           double dt, Dissipation& dissipation, ForceTally& tally, PairForceBuffers& b,
-                           ThreadPool& pool) {
-  const std::size_t n = p.size(), ns = table.size();
+void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box, double dt,
+                   Dissipation& dissipation, ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
+  const std::size_t n = p.size(), ns = table.size(), blockSize = nl.blockSize();
   const PairParameters* pairs = table.pairData();
-  for (auto* v : {&b.pairForce, &b.pairNonConservative, &b.pairDamping}) sizeBuffer(*v, nl.pairs());
-  for (auto* v : {&b.ownForce, &b.ownNonConservative, &b.ownDamping}) sizeBuffer(*v, n);
-  if constexpr (Law::torques) {
-    sizeBuffer(b.pairTorqueJ, nl.pairs());
-    sizeBuffer(b.ownTorque, n);
-  }
-  if constexpr (Law::rolling) {
-    sizeBuffer(b.pairRollingTorqueJ, nl.pairs());
-    sizeBuffer(b.ownRollingTorque, n);
-  }
-  std::vector<ForceTally> local(std::size_t(pool.size()), tally);
-  pool.parallelFor(n, 256, [&](std::size_t first, std::size_t last, int worker) {
-    ForceTally& mine = local[std::size_t(worker)];
-    for (std::size_t i = first; i < last; ++i) {
+  sizeBuffer(scratch.shares, nl.crossingPairs());
+  scratch.tallies.assign(std::size_t(pool.size()), tally);
+  pool.parallelFor(nl.blocks(), 1, [&](std::size_t firstBlock, std::size_t lastBlock, int worker) {
+    ForceTally& mine = scratch.tallies[std::size_t(worker)];
+    for (std::size_t i = firstBlock * blockSize; i < std::min(n, lastBlock * blockSize); ++i) {
       const PairParameters* row = pairs + p.species[i] * ns;
       Vec3 fi = Vec3::Zero(), fnci = Vec3::Zero(), fdi = Vec3::Zero(), ti = Vec3::Zero(), tri = Vec3::Zero();
       double di = 0.0, dri = 0.0;
+      const std::uint32_t crossingStart = nl.crossingStart[i];
+      // one loop (one inlined response): partners in this block first, then the crossing pairs
       for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+        const std::uint32_t j = nl.partner[k];
         ContactResponse resp;
-        if (detail::pairResponse<Law>(p, nl, row[p.species[nl.partner[k]]], i, k, box, dt, resp, di, dri, mine)) {
-          fi += resp.force;
-          b.pairForce[k] = resp.force;
-          fnci += resp.nonConservativeForce;
-          b.pairNonConservative[k] = resp.nonConservativeForce;
-          fdi += resp.dampingForce;
-          b.pairDamping[k] = resp.dampingForce;
-          if constexpr (Law::torques) {
-            ti += resp.torqueI;
-            b.pairTorqueJ[k] = resp.torqueJ;
+        const bool acts = detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, dri, mine);
+        if (k < crossingStart) {  // the partner's sums belong to this thread
+          if (!acts) continue;
+          p.force[j] -= resp.force;
+          p.nonConservativeForce[j] -= resp.nonConservativeForce;
+          p.dampingForce[j] -= resp.dampingForce;
+          if constexpr (Law::torques) p.torque[j] += resp.torqueJ;
+          if constexpr (Law::rolling) p.rollingTorque[j] -= resp.rollingTorque;
+        } else {  // its share is kept for later
+          PartnerShare& share = scratch.shares[nl.crossingBase[i] + (k - crossingStart)];
+          if (!acts) {
+            share.force.setZero();
+            share.nonConservative.setZero();
+            share.damping.setZero();
+            if constexpr (Law::torques) share.torque.setZero();
+            if constexpr (Law::rolling) share.rollingTorque.setZero();
+            continue;
           }
-          if constexpr (Law::rolling) {
-            tri += resp.rollingTorque;
-            b.pairRollingTorqueJ[k] = -resp.rollingTorque;
-          }
-        } else {
-          b.pairForce[k].setZero();
-          b.pairNonConservative[k].setZero();
-          b.pairDamping[k].setZero();
-          if constexpr (Law::torques) b.pairTorqueJ[k].setZero();
-          if constexpr (Law::rolling) b.pairRollingTorqueJ[k].setZero();
+          share.force = -resp.force;
+          share.nonConservative = -resp.nonConservativeForce;
+          share.damping = -resp.dampingForce;
+          if constexpr (Law::torques) share.torque = resp.torqueJ;
+          if constexpr (Law::rolling) share.rollingTorque = -resp.rollingTorque;
         }
+        fi += resp.force;
+        fnci += resp.nonConservativeForce;
+        fdi += resp.dampingForce;
+        if constexpr (Law::torques) ti += resp.torqueI;
+        if constexpr (Law::rolling) tri += resp.rollingTorque;
       }
-      b.ownForce[i] = fi;
-      b.ownNonConservative[i] = fnci;
-      b.ownDamping[i] = fdi;
-      if constexpr (Law::torques) b.ownTorque[i] = ti;
-      if constexpr (Law::rolling) b.ownRollingTorque[i] = tri;
+      p.force[i] += fi;
+      p.nonConservativeForce[i] += fnci;
+      p.dampingForce[i] += fdi;
+      if constexpr (Law::torques) p.torque[i] += ti;
+      if constexpr (Law::rolling) p.rollingTorque[i] += tri;
       dissipation.total[i] += di;
       dissipation.rolling[i] += dri;
     }
   });
-  for (const ForceTally& t : local) tally.merge(t);
-  // each particle sums its shares as the serial pass does: as partner (ascending), then its own
-  auto gather = [&](std::vector<Vec3>& sum, const std::vector<Vec3>& pair, const std::vector<Vec3>& own,
-                    bool negated, std::size_t k) {
-    Vec3 f = sum[k];
-    for (std::uint32_t r = nl.reverseStart[k]; r < nl.reverseStart[k + 1]; ++r) {
-      if (negated) f -= pair[nl.reversePair[r]];
-      else f += pair[nl.reversePair[r]];
-    }
-    sum[k] = f + own[k];
-  };
-  pool.parallelFor(n, 512, [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t k = first; k < last; ++k) {
-      gather(p.force, b.pairForce, b.ownForce, true, k);
-      gather(p.nonConservativeForce, b.pairNonConservative, b.ownNonConservative, true, k);
-      gather(p.dampingForce, b.pairDamping, b.ownDamping, true, k);
-      if constexpr (Law::torques) gather(p.torque, b.pairTorqueJ, b.ownTorque, false, k);
-      if constexpr (Law::rolling) gather(p.rollingTorque, b.pairRollingTorqueJ, b.ownRollingTorque, false, k);
-    }
-  });
+  for (const ForceTally& t : scratch.tallies) tally.merge(t);
 }
 
 // Largest interaction range against a wall of species `wallSpecies` of a particle of any species
@@ -248,77 +201,82 @@ double wallRange(const SpeciesTable& table, std::uint32_t wallSpecies, double la
   return range;
 }
 
-// The wall's contact candidates, searched in parallel chunks of slots and joined in slot order.
-inline void findWallContacts(const ParticleStore& p, const Wall& wall, double range, WallContacts& wc,
-                             ThreadPool& pool) {
-  constexpr std::size_t chunk = 4096;
-  const std::size_t n = p.size(), chunks = (n + chunk - 1) / chunk;
-  wc.candidates.clear();
-  if (chunks <= 1 || pool.size() == 1) {
-    wall.findContacts(p, range, wc.candidates);
-    return;
-  }
-  if (wc.chunkCandidates.size() < chunks) wc.chunkCandidates.resize(chunks);
-  pool.parallelFor(chunks, 1, [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t c = first; c < last; ++c) {
-      wc.chunkCandidates[c].clear();
-      wall.findContacts(p, range, c * chunk, std::min(n, (c + 1) * chunk), wc.chunkCandidates[c]);
-    }
-  });
-  for (std::size_t c = 0; c < chunks; ++c)
-    wc.candidates.insert(wc.candidates.end(), wc.chunkCandidates[c].begin(), wc.chunkCandidates[c].end());
-}
-
+// Forces of one wall, in parallel chunks of slots: each chunk finds its contacts, takes the springs
+// of its old contacts (sorted by slot, as are the candidates) and releases those that ended; the
+// chunks' lists, work and overlaps are then joined in slot order.
 template <class Law>
 void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, WallContacts& wc,
                    const SpeciesTable& table, double dt, double largestRadius, Dissipation& dissipation,
                    ForceTally& tally, ThreadPool& pool) {
-  findWallContacts(p, wall, wallRange<Law>(table, wall.species, largestRadius), wc, pool);
-  wc.nextParticle.clear();
-  wc.nextSliding.clear();
-  wc.nextRolling.clear();
-  std::size_t old = 0;
-  auto releaseOld = [&](std::size_t k) {
-    const std::uint32_t i = wc.particle[k];
-    dissipation.total[i] += Law::release(table.pair(p.species[i], wall.species),
-                                         Law::sliding ? &wc.sliding[k] : nullptr,
-                                         Law::rolling ? &wc.rolling[k] : nullptr, dissipation.rolling[i]);
+  const double searchRange = wallRange<Law>(table, wall.species, largestRadius);
+  const std::size_t n = p.size(), chunkSize = WallContacts::chunkSize, chunks = (n + chunkSize - 1) / chunkSize;
+  if (wc.chunks.size() < chunks) wc.chunks.resize(chunks);
+  auto oldAt = [&](std::size_t slot) {
+    return std::size_t(std::lower_bound(wc.particle.begin(), wc.particle.end(), slot) - wc.particle.begin());
   };
-  for (const WallContactCandidate& c : wc.candidates) {
-    const std::uint32_t i = c.particle;
-    const PairParameters& pp = table.pair(p.species[i], wall.species);
-    if (c.overlap <= -Law::range(pp, p.radius[i])) continue;  // range 0 without adhesion
-    for (; old < wc.particle.size() && wc.particle[old] < i; ++old) releaseOld(old);
-    Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
-    if (old < wc.particle.size() && wc.particle[old] == i) {
-      if constexpr (Law::sliding) sliding = wc.sliding[old];
-      if constexpr (Law::rolling) rolling = wc.rolling[old];
-      ++old;
+  pool.parallelFor(chunks, 1, [&](std::size_t firstChunk, std::size_t lastChunk, int) {
+    for (std::size_t ch = firstChunk; ch < lastChunk; ++ch) {
+      WallContacts::Chunk& out = wc.chunks[ch];
+      const std::size_t first = ch * chunkSize, last = std::min(n, first + chunkSize);
+      out.candidates.clear();
+      wall.findContacts(p, searchRange, first, last, out.candidates);
+      out.particle.clear();
+      out.sliding.clear();
+      out.rolling.clear();
+      out.tally = ForceTally();
+      std::size_t old = oldAt(first);
+      const std::size_t oldEnd = oldAt(last);
+      auto releaseOld = [&](std::size_t k) {
+        const std::uint32_t i = wc.particle[k];
+        dissipation.total[i] += Law::release(table.pair(p.species[i], wall.species),
+                                             Law::sliding ? &wc.sliding[k] : nullptr,
+                                             Law::rolling ? &wc.rolling[k] : nullptr, dissipation.rolling[i]);
+      };
+      for (const WallContactCandidate& c : out.candidates) {
+        const std::uint32_t i = c.particle;
+        const PairParameters& pp = table.pair(p.species[i], wall.species);
+        if (c.overlap <= -Law::range(pp, p.radius[i])) continue;  // range 0 without adhesion
+        for (; old < oldEnd && wc.particle[old] < i; ++old) releaseOld(old);
+        Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
+        if (old < oldEnd && wc.particle[old] == i) {
+          if constexpr (Law::sliding) sliding = wc.sliding[old];
+          if constexpr (Law::rolling) rolling = wc.rolling[old];
+          ++old;
+        }
+        const ContactGeometry g = detail::wallGeometry<Law>(p, c);
+        ContactResponse resp;
+        Law::respond(pp, g, dt, &sliding, &rolling, resp);
+        p.force[i] += resp.force;
+        p.nonConservativeForce[i] += resp.nonConservativeForce;
+        p.dampingForce[i] += resp.dampingForce;
+        if constexpr (Law::torques) p.torque[i] += resp.torqueI;
+        if constexpr (Law::rolling) p.rollingTorque[i] += resp.rollingTorque;
+        // the kicks book the work on the particle; the wall's side of the contact moves too (against a
+        // wall the torque on the wall is the rolling torque alone)
+        dissipation.total[i] += resp.dissipated +
+                                (resp.nonConservativeForce.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
+        dissipation.normal[i] += resp.dampingForce.dot(c.wallVelocity) * dt;
+        dissipation.rolling[i] += resp.dissipatedRolling - resp.torqueJ.dot(c.wallSpin) * dt;
+        out.tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
+        detail::noteOverlap(g.overlap, p.radius[i], i, wallIndex, true, out.tally);
+        out.particle.push_back(i);
+        if constexpr (Law::sliding) out.sliding.push_back(sliding);
+        if constexpr (Law::rolling) out.rolling.push_back(rolling);
+      }
+      for (; old < oldEnd; ++old) releaseOld(old);
     }
-    const ContactGeometry g = detail::wallGeometry<Law>(p, c);
-    ContactResponse resp;
-    Law::respond(pp, g, dt, &sliding, &rolling, resp);
-    p.force[i] += resp.force;
-    p.nonConservativeForce[i] += resp.nonConservativeForce;
-    p.dampingForce[i] += resp.dampingForce;
-    if constexpr (Law::torques) p.torque[i] += resp.torqueI;
-    if constexpr (Law::rolling) p.rollingTorque[i] += resp.rollingTorque;
-    // the kicks book the work on the particle; the wall's side of the contact moves too (against a
-    // wall the torque on the wall is the rolling torque alone)
-    dissipation.total[i] += resp.dissipated +
-                            (resp.nonConservativeForce.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
-    dissipation.normal[i] += resp.dampingForce.dot(c.wallVelocity) * dt;
-    dissipation.rolling[i] += resp.dissipatedRolling - resp.torqueJ.dot(c.wallSpin) * dt;
-    tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
-    detail::noteOverlap(g.overlap, p.radius[i], i, wallIndex, true, tally);
-    wc.nextParticle.push_back(i);
-    if constexpr (Law::sliding) wc.nextSliding.push_back(sliding);
-    if constexpr (Law::rolling) wc.nextRolling.push_back(rolling);
+  });
+  wc.particle.clear();
+  wc.sliding.clear();
+  wc.rolling.clear();
+  for (std::size_t ch = 0; ch < chunks; ++ch) {
+    const WallContacts::Chunk& out = wc.chunks[ch];
+    wc.particle.insert(wc.particle.end(), out.particle.begin(), out.particle.end());
+    wc.sliding.insert(wc.sliding.end(), out.sliding.begin(), out.sliding.end());
+    wc.rolling.insert(wc.rolling.end(), out.rolling.begin(), out.rolling.end());
+    tally.wallWork += out.tally.wallWork;
+    tally.merge(out.tally);
   }
-  for (; old < wc.particle.size(); ++old) releaseOld(old);
-  wc.particle.swap(wc.nextParticle);
-  wc.sliding.swap(wc.nextSliding);
-  wc.rolling.swap(wc.nextRolling);
 }
 
 // Energy stored in all contacts now: normal springs, adhesion potentials, tangential springs.

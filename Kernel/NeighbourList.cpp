@@ -40,11 +40,14 @@ std::size_t bytes(const std::vector<T>& v) {
 }  // namespace
 
 std::size_t NeighbourList::memoryBytes() const {
+  std::size_t chunkBytes = 0;
+  for (const Chunk& c : chunks_) chunkBytes += bytes(c.partner) + bytes(c.image);
   return bytes(start) + bytes(partner) + bytes(image) + bytes(slidingSpring) + bytes(rollingSpring) +
-         bytes(reverseStart) + bytes(reversePair) + bytes(reference_) + bytes(cellStart_) + bytes(cellMembers_) +
+         bytes(crossingStart) + bytes(crossingBase) + bytes(crossingToStart) + bytes(crossingTo) + bytes(reference_) + bytes(cellStart_) + bytes(cellMembers_) +
          bytes(cellOf_) + bytes(oldStart_) + bytes(oldPartner_) + bytes(oldSliding_) + bytes(oldRolling_) +
-         bytes(candidates_) + bytes(candidateImages_) + bytes(oldToNew_) + bytes(carriedStart_) +
-         bytes(carriedPartner_) + bytes(carriedOrder_) + bytes(carriedSliding_) + bytes(carriedRolling_);
+         bytes(oldToNew_) + bytes(carriedStart_) +
+         bytes(carriedPartner_) + bytes(carriedOrder_) + bytes(carriedSliding_) + bytes(carriedRolling_) +
+         chunkBytes;
 }
 
 void NeighbourList::writeState(RestartWriter& w) const {
@@ -53,8 +56,6 @@ void NeighbourList::writeState(RestartWriter& w) const {
   w.put(image);
   w.put(slidingSpring);
   w.put(rollingSpring);
-  w.put(reverseStart);
-  w.put(reversePair);
   w.put(reference_);
   w.put(std::uint64_t(builds_));
   w.put(cutoffMargin_);
@@ -66,13 +67,12 @@ void NeighbourList::readState(RestartReader& r) {
   r.get(image);
   r.get(slidingSpring);
   r.get(rollingSpring);
-  r.get(reverseStart);
-  r.get(reversePair);
   r.get(reference_);
   builds_ = r.getUint();
   cutoffMargin_ = r.getDouble();
   if ((sliding_ && slidingSpring.size() != partner.size()) || (rolling_ && rollingSpring.size() != partner.size()))
     throw std::runtime_error("restart file '" + r.path() + "': its contact history does not match the species");
+  indexBlocks(start.empty() ? 0 : start.size() - 1);
 }
 
 void NeighbourList::binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize) {
@@ -124,8 +124,53 @@ void NeighbourList::binParticles(const ParticleStore& p, const PeriodicBox& box,
   for (std::size_t i = 0; i < n; ++i) cellMembers_[fill[cellOf_[i]]++] = std::uint32_t(i);
 }
 
+void NeighbourList::findPartners(const ParticleStore& p, const PeriodicBox& box, std::size_t i,
+                                 std::vector<std::uint32_t>& partners, std::vector<std::uint8_t>& images) const {
+  const std::size_t first = partners.size();
+  const int ci[3] = {int(cellOf_[i] % cells_[0]), int(cellOf_[i] / cells_[0] % cells_[1]),
+                     int(cellOf_[i] / cells_[0] / cells_[1])};
+  for (int oz = -1; oz <= 1; ++oz)
+    for (int oy = -1; oy <= 1; ++oy)
+      for (int ox = -1; ox <= 1; ++ox) {
+        const int o[3] = {ox, oy, oz};
+        int c[3], s[3];
+        bool inside = true;
+        for (int a = 0; a < 3 && inside; ++a) {
+          c[a] = ci[a] + o[a];
+          s[a] = 0;
+          if (box.periodic(a)) {
+            if (c[a] < 0) c[a] += cells_[a], s[a] = -1;
+            else if (c[a] >= cells_[a]) c[a] -= cells_[a], s[a] = 1;
+          } else if (c[a] < 0 || c[a] >= cells_[a]) {
+            inside = false;
+          } else if (cells_[a] == 1 && o[a] != 0) {
+            inside = false;
+          }
+        }
+        if (!inside) continue;
+        const std::uint8_t code = PeriodicBox::code(s[0], s[1], s[2]);
+        const Vec3& shift = box.shift(code);
+        const std::uint32_t cell = std::uint32_t(c[0] + cells_[0] * (c[1] + cells_[1] * c[2]));
+        for (std::uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
+          const std::uint32_t j = cellMembers_[k];
+          if (j <= i) continue;
+          const double reach = p.radius[i] + p.radius[j] + cutoffMargin_;
+          if ((p.position[i] - p.position[j] - shift).squaredNorm() < reach * reach) {
+            partners.push_back(j);
+            images.push_back(code);
+          }
+        }
+      }
+  // partners ascending: the list, and so every force sum, is independent of the cell layout
+  for (std::size_t a = first + 1; a < partners.size(); ++a)
+    for (std::size_t b = a; b > first && partners[b - 1] > partners[b]; --b) {
+      std::swap(partners[b - 1], partners[b]);
+      std::swap(images[b - 1], images[b]);
+    }
+}
+
 void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double range,
-                          const std::vector<std::uint32_t>* newToOld) {
+                          const std::vector<std::uint32_t>* newToOld, ThreadPool* pool) {
   const std::size_t n = p.size();
   const std::size_t oldCount = start.empty() ? 0 : start.size() - 1;
   oldStart_.swap(start);
@@ -146,80 +191,74 @@ void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double
     }
   binParticles(p, box, cellSize);
 
+  // each chunk of slots finds its partners apart; the chunks are then joined in slot order
+  constexpr std::size_t chunkSize = 1024;
+  const std::size_t chunkCount = (n + chunkSize - 1) / chunkSize;
+  if (chunks_.size() < chunkCount) chunks_.resize(chunkCount);
   start.assign(n + 1, 0);
-  partner.clear();
-  image.clear();
-  // about as many pairs as last time: reserve a 10 % margin rather than letting the arrays double
-  const std::size_t expected = oldPartner_.size() + oldPartner_.size() / 10;
-  if (partner.capacity() < expected) partner.reserve(expected);
-  if (image.capacity() < expected) image.reserve(expected);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int ci[3] = {int(cellOf_[i] % cells_[0]), int(cellOf_[i] / cells_[0] % cells_[1]),
-                       int(cellOf_[i] / cells_[0] / cells_[1])};
-    candidates_.clear();
-    candidateImages_.clear();
-    for (int oz = -1; oz <= 1; ++oz)
-      for (int oy = -1; oy <= 1; ++oy)
-        for (int ox = -1; ox <= 1; ++ox) {
-          const int o[3] = {ox, oy, oz};
-          int c[3], s[3];
-          bool inside = true;
-          for (int a = 0; a < 3 && inside; ++a) {
-            c[a] = ci[a] + o[a];
-            s[a] = 0;
-            if (box.periodic(a)) {
-              if (c[a] < 0) c[a] += cells_[a], s[a] = -1;
-              else if (c[a] >= cells_[a]) c[a] -= cells_[a], s[a] = 1;
-            } else if (c[a] < 0 || c[a] >= cells_[a]) {
-              inside = false;
-            } else if (cells_[a] == 1 && o[a] != 0) {
-              inside = false;
-            }
-          }
-          if (!inside) continue;
-          const std::uint8_t code = PeriodicBox::code(s[0], s[1], s[2]);
-          const Vec3& shift = box.shift(code);
-          const std::uint32_t cell = std::uint32_t(c[0] + cells_[0] * (c[1] + cells_[1] * c[2]));
-          for (std::uint32_t k = cellStart_[cell]; k < cellStart_[cell + 1]; ++k) {
-            const std::uint32_t j = cellMembers_[k];
-            if (j <= i) continue;
-            const double reach = p.radius[i] + p.radius[j] + cutoffMargin_;
-            if ((p.position[i] - p.position[j] - shift).squaredNorm() < reach * reach) {
-              candidates_.push_back(j);
-              candidateImages_.push_back(code);
-            }
-          }
-        }
-    // partners ascending: the list, and so every force sum, is independent of the cell layout
-    for (std::size_t a = 1; a < candidates_.size(); ++a)
-      for (std::size_t b = a; b > 0 && candidates_[b - 1] > candidates_[b]; --b) {
-        std::swap(candidates_[b - 1], candidates_[b]);
-        std::swap(candidateImages_[b - 1], candidateImages_[b]);
+  auto search = [&](std::size_t firstChunk, std::size_t lastChunk, int) {
+    for (std::size_t c = firstChunk; c < lastChunk; ++c) {
+      Chunk& chunk = chunks_[c];
+      chunk.partner.clear();
+      chunk.image.clear();
+      for (std::size_t i = c * chunkSize; i < std::min(n, (c + 1) * chunkSize); ++i) {
+        findPartners(p, box, i, chunk.partner, chunk.image);
+        start[i + 1] = std::uint32_t(chunk.partner.size());  // within the chunk for now
       }
-    partner.insert(partner.end(), candidates_.begin(), candidates_.end());
-    image.insert(image.end(), candidateImages_.begin(), candidateImages_.end());
-    start[i + 1] = std::uint32_t(partner.size());
+    }
+  };
+  if (pool) pool->parallelFor(chunkCount, 1, search);
+  else search(0, chunkCount, 0);
+  std::vector<std::uint32_t> chunkOffset(chunkCount + 1, 0);
+  for (std::size_t c = 0; c < chunkCount; ++c) chunkOffset[c + 1] = chunkOffset[c] + chunks_[c].partner.size();
+  partner.resize(chunkOffset[chunkCount]);
+  image.resize(chunkOffset[chunkCount]);
+  for (std::size_t c = 0; c < chunkCount; ++c) {
+    std::copy(chunks_[c].partner.begin(), chunks_[c].partner.end(), partner.begin() + chunkOffset[c]);
+    std::copy(chunks_[c].image.begin(), chunks_[c].image.end(), image.begin() + chunkOffset[c]);
+    for (std::size_t i = c * chunkSize; i < std::min(n, (c + 1) * chunkSize); ++i) start[i + 1] += chunkOffset[c];
   }
   if (sliding_) slidingSpring.assign(partner.size(), Vec3::Zero());
   if (rolling_) rollingSpring.assign(partner.size(), Vec3::Zero());
   carryHistory(oldCount, newToOld);
-  buildReverse(n);
+  indexBlocks(n);
   reference_ = p.position;
   ++builds_;
   // The previous list and the carry-over scratch are given back: between rebuilds the list costs
   // its own size only (a rebuild allocates them anew; no step without a rebuild allocates).
-  release(oldStart_, oldPartner_, oldToNew_, carriedStart_, carriedPartner_, carriedOrder_, candidates_);
+  release(oldStart_, oldPartner_, oldToNew_, carriedStart_, carriedPartner_, carriedOrder_);
   release(oldSliding_, oldRolling_, carriedSliding_, carriedRolling_);
 }
 
-void NeighbourList::buildReverse(std::size_t n) {
-  reverseStart.assign(n + 1, 0);
-  for (std::uint32_t j : partner) ++reverseStart[j + 1];
-  for (std::size_t k = 0; k < n; ++k) reverseStart[k + 1] += reverseStart[k];
-  reversePair.resize(partner.size());
-  std::vector<std::uint32_t>& fill = carriedOrder_;
-  fill.assign(reverseStart.begin(), reverseStart.end() - 1);
-  for (std::uint32_t k = 0; k < partner.size(); ++k) reversePair[fill[partner[k]]++] = k;
+std::size_t NeighbourList::blockSizeFor(std::size_t particles) {
+  // 16 to 32 blocks (enough to balance a few threads), of 256 to 4096 slots (few crossing pairs)
+  std::size_t size = 256;
+  while (size < 4096 && size * 32 < particles) size *= 2;
+  return size;
+}
+
+void NeighbourList::indexBlocks(std::size_t n) {
+  blockSize_ = blockSizeFor(n);
+  blocks_ = (n + blockSize_ - 1) / blockSize_;
+  crossingStart.resize(n);
+  crossingBase.resize(n);
+  crossingToStart.assign(n + 1, 0);
+  std::uint32_t crossing = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t blockEnd = std::uint32_t(std::min(n, (i / blockSize_ + 1) * blockSize_));
+    std::uint32_t k = start[i];
+    while (k < start[i + 1] && partner[k] < blockEnd) ++k;
+    crossingStart[i] = k;
+    crossingBase[i] = crossing;
+    for (; k < start[i + 1]; ++k, ++crossing) ++crossingToStart[partner[k] + 1];
+  }
+  crossingPairs_ = crossing;
+  for (std::size_t k = 0; k < n; ++k) crossingToStart[k + 1] += crossingToStart[k];
+  crossingTo.resize(crossing);
+  std::vector<std::uint32_t> fill(crossingToStart.begin(), crossingToStart.end() - 1);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::uint32_t k = crossingStart[i], c = crossingBase[i]; k < start[i + 1]; ++k, ++c)
+      crossingTo[fill[partner[k]]++] = c;
 }
 
 void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld) {

@@ -4,12 +4,16 @@
 // is rebuilt only when some particle has moved more than half the skin. The sliding and rolling
 // springs of each listed pair live beside it and are carried over at each rebuild; a pair that
 // drops out loses its history.
+// Slots are grouped in blocks of a size that depends on the particle count only; the force pass
+// runs block by block (in parallel), and pairs whose partner lies in a later block are "crossing":
+// their shares for the partner are buffered and summed afterwards, in a fixed order.
 #include <cstdint>
 #include <vector>
 
 #include "Kernel/ParticleStore.h"
 #include "Kernel/PeriodicBox.h"
 #include "Kernel/RestartFile.h"
+#include "Kernel/ThreadPool.h"
 
 namespace dpm {
 
@@ -27,9 +31,10 @@ class NeighbourList {
 
   // Builds the list for the particles now in `p`. When slots changed since the last build,
   // newToOld[newSlot] gives the old slot of each particle kept (others were removed).
-  // `range` is the largest separation beyond contact at which any pair still interacts.
+  // `range` is the largest separation beyond contact at which any pair still interacts. With a
+  // pool, slots are searched in parallel chunks (the list is the same).
   void build(const ParticleStore& p, const PeriodicBox& box, double range,
-             const std::vector<std::uint32_t>* newToOld = nullptr);
+             const std::vector<std::uint32_t>* newToOld = nullptr, ThreadPool* pool = nullptr);
 
   std::size_t pairs() const { return partner.size(); }
   // The list as it stands (with its springs and reference positions), for restarts.
@@ -44,18 +49,30 @@ class NeighbourList {
   std::vector<std::uint8_t> image;     // periodic image code of the partner
   std::vector<Vec3> slidingSpring;     // empty unless sliding friction is in use
   std::vector<Vec3> rollingSpring;     // empty unless rolling friction is in use
-  // pairs in which slot k is the partner, ascending in the lower slot: [reverseStart[k], reverseStart[k+1])
-  std::vector<std::uint32_t> reverseStart, reversePair;
+  // blocks of slots [b * blockSize(), (b + 1) * blockSize())
+  std::size_t blockSize() const { return blockSize_; }
+  std::size_t blocks() const { return blocks_; }
+  static std::size_t blockSizeFor(std::size_t particles);
+  // pairs of slot i with partners in its own block: [start[i], crossingStart[i]); the rest are
+  // crossing, numbered crossingBase[i], crossingBase[i] + 1, ... (ascending in the pair)
+  std::vector<std::uint32_t> crossingStart, crossingBase;
+  std::size_t crossingPairs() const { return crossingPairs_; }
+  // crossing pairs in which slot k is the partner, ascending: [crossingToStart[k], crossingToStart[k+1])
+  std::vector<std::uint32_t> crossingToStart, crossingTo;
 
  private:
   void binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize);
+  // appends the partners of slot i (ascending) with their image codes
+  void findPartners(const ParticleStore& p, const PeriodicBox& box, std::size_t i, std::vector<std::uint32_t>& partners,
+                    std::vector<std::uint8_t>& images) const;
   void carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld);
-  void buildReverse(std::size_t n);
+  void indexBlocks(std::size_t n);
 
   bool sliding_ = false, rolling_ = false;
   double skin_ = 0.0;
   double cutoffMargin_ = 0.0;
   std::size_t builds_ = 0;
+  std::size_t blockSize_ = 1, blocks_ = 0, crossingPairs_ = 0;
   std::vector<Vec3> reference_;  // positions at the last build
 
   // cell grid
@@ -66,8 +83,11 @@ class NeighbourList {
   // scratch kept between builds (no allocation once sizes settle)
   std::vector<std::uint32_t> oldStart_, oldPartner_;
   std::vector<Vec3> oldSliding_, oldRolling_;
-  std::vector<std::uint32_t> candidates_;
-  std::vector<std::uint8_t> candidateImages_;
+  struct Chunk {  // the partners found for one chunk of slots
+    std::vector<std::uint32_t> partner;
+    std::vector<std::uint8_t> image;
+  };
+  std::vector<Chunk> chunks_;
   std::vector<std::uint32_t> oldToNew_, carriedStart_, carriedPartner_, carriedOrder_;
   std::vector<Vec3> carriedSliding_, carriedRolling_;
 };

@@ -18,7 +18,7 @@ namespace dpm {
 
 Simulation::Simulation(std::string driverName)
     : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_),
-      pairBuffers_(std::make_unique<PairForceBuffers>()) {}
+      pairScratch_(std::make_unique<PairPassScratch>()) {}
 
 Simulation::~Simulation() = default;
 
@@ -146,21 +146,31 @@ void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
   for (auto& wc : wallContacts_) wc.remap(oldToNew);
 }
 
+namespace {
+// The bits of x spread to every third bit (x < 2^21).
+std::uint64_t spreadBits(std::uint64_t x) {
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+}  // namespace
+
 std::vector<std::uint32_t> Simulation::spatialOrder(double cellSize) const {
-  // particles sorted by the cell of a grid (x fastest), so that neighbours are near in memory
+  // particles sorted by the Morton (Z-order) code of their cell: neighbours lie near in memory, and
+  // a run of slots (a block of the force pass) is a compact region with few pairs leaving it
   const ParticleStore& p = particles_;
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const Vec3& x : p.position) {
-    lo = lo.cwiseMin(x);
-    hi = hi.cwiseMax(x);
-  }
-  long cells[3];
-  for (int a = 0; a < 3; ++a) cells[a] = std::max(1L, long((hi[a] - lo[a]) / cellSize) + 1);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  for (const Vec3& x : p.position) lo = lo.cwiseMin(x);
   std::vector<std::uint64_t> key(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    long c[3];
-    for (int a = 0; a < 3; ++a) c[a] = std::min(cells[a] - 1, long((p.position[i][a] - lo[a]) / cellSize));
-    key[i] = std::uint64_t(c[0] + cells[0] * (c[1] + cells[1] * c[2]));
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a)
+      code |= spreadBits(std::uint64_t(std::min(2097151.0, (p.position[i][a] - lo[a]) / cellSize))) << a;
+    key[i] = code;
   }
   std::vector<std::uint32_t> order(p.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
@@ -189,7 +199,7 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
       for (std::size_t b = 0; b < species_.size(); ++b)
         range = std::max(range, ReversibleAdhesion::range(species_.pair(a, b), 0.5 * rmax));
   }
-  neighbours_.build(particles_, box_, range, newToOld);
+  neighbours_.build(particles_, box_, range, newToOld, pool_.get());
   updateLargestRadius();
   dissipation_.resize(particles_.size());
   structureChanged_ = false;
@@ -214,27 +224,30 @@ void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
   energyOfRemoved_ += before - energy().mechanical();
 }
 
-void Simulation::computeForces() {
-  pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t i = first; i < last; ++i) {
-      particles_.force[i] = particles_.mass[i] * gravity_;
-      particles_.nonConservativeForce[i].setZero();
-      particles_.dampingForce[i].setZero();
-      particles_.torque[i].setZero();
-      particles_.rollingTorque[i].setZero();
-    }
-  });
+void Simulation::resetForces(std::size_t i) {
+  particles_.force[i] = particles_.mass[i] * gravity_;
+  particles_.nonConservativeForce[i].setZero();
+  particles_.dampingForce[i].setZero();
+  particles_.torque[i].setZero();
+  particles_.rollingTorque[i].setZero();
+}
+
+void Simulation::computeForces(bool inStep) {
+  if (!inStep)
+    pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {
+      for (std::size_t i = first; i < last; ++i) resetForces(i);
+    });
   ForceTally tally;  // this step's largest overlap
   withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     using Law = decltype(law);
-    if (threads_ > 1)
-      addPairForcesThreaded<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_, tally,
-                                 *pairBuffers_, *pool_);
-    else
-      addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_, tally);
+    addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_, tally, *pairScratch_, *pool_);
     for (std::size_t w = 0; w < walls_.size(); ++w)
       addWallForces<Law>(particles_, *walls_[w], std::uint32_t(w), wallContacts_[w], species_, timeStep_,
                          largestRadius_, dissipation_, tally, *pool_);
+    if (!inStep)
+      pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+        for (std::size_t i = first; i < last; ++i) addCrossingShares<Law>(particles_, neighbours_, *pairScratch_, i);
+      });
   });
   if (tally.maxOverlapRatio > maxOverlapLimit_) {
     std::ostringstream msg;
@@ -276,6 +289,7 @@ void Simulation::step() {
     for (std::size_t i = first; i < last; ++i) {
       kick(i, 0.5 * dt);
       particles_.position[i] += dt * particles_.velocity[i];
+      resetForces(i);  // the old forces are spent (in the same pass: one sweep over memory)
     }
   });
   time_ += dt;
@@ -285,9 +299,14 @@ void Simulation::step() {
     if (!moved.load(std::memory_order_relaxed) && neighbours_.needsRebuild(particles_, first, last)) moved = true;
   });
   if (moved) rebuildNeighbours();
-  computeForces();
-  pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t i = first; i < last; ++i) kick(i, 0.5 * dt);
+  computeForces(true);
+  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
+    pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
+      for (std::size_t i = first; i < last; ++i) {
+        addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
+        kick(i, 0.5 * dt);
+      }
+    });
   });
   ++steps_;
   particleSteps_ += double(n);
@@ -298,12 +317,12 @@ std::size_t Simulation::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = particles_.memoryBytes() + neighbours_.memoryBytes() + bytes(dissipation_.total) + bytes(dissipation_.normal) +
                       bytes(dissipation_.rolling);
-  const PairForceBuffers& b = *pairBuffers_;
-  total += bytes(b.pairForce) + bytes(b.pairNonConservative) + bytes(b.pairTorqueJ) + bytes(b.ownForce) +
-           bytes(b.ownNonConservative) + bytes(b.ownTorque);
-  for (const WallContacts& wc : wallContacts_)
-    total += bytes(wc.particle) + bytes(wc.sliding) + bytes(wc.rolling) + bytes(wc.candidates) +
-             bytes(wc.nextParticle) + bytes(wc.nextSliding) + bytes(wc.nextRolling);
+  total += bytes(pairScratch_->shares);
+  for (const WallContacts& wc : wallContacts_) {
+    total += bytes(wc.particle) + bytes(wc.sliding) + bytes(wc.rolling);
+    for (const WallContacts::Chunk& c : wc.chunks)
+      total += bytes(c.candidates) + bytes(c.particle) + bytes(c.sliding) + bytes(c.rolling);
+  }
   return total;
 }
 
@@ -427,6 +446,8 @@ void Simulation::writeSummary(double wallSeconds, const std::string& stopReason)
   j.set("max_overlap_particle", maxOverlapParticle_);
   j.set("max_overlap_partner", maxOverlapPartner_);
   j.set("neighbour_list_builds", neighbours_.builds());
+  j.set("neighbour_pairs", neighbours_.pairs());
+  j.set("neighbour_pairs_crossing_blocks", neighbours_.crossingPairs());
   reportPairs(j);
   const EnergyBudget e = energy();
   JsonObject energyJson;

@@ -28,7 +28,7 @@
 namespace dpm {
 
 class Hdf5Writer;
-struct PairForceBuffers;
+struct PairPassScratch;
 class RestartWriter;
 class RestartReader;
 
@@ -149,7 +149,10 @@ class Simulation {
   static constexpr std::size_t sortEveryBuilds = 10;
   static constexpr std::size_t sortMinimumParticles = 1000;  // smaller scenes fit in cache anyway
   void updateLargestRadius();
-  void computeForces();
+  void resetForces(std::size_t i);  // gravity only, no torque
+  // Gravity, pairs and walls. Inside the time step the old forces were reset in the drift and the
+  // crossing pairs' shares are added in the kick that follows (one sweep over memory less each).
+  void computeForces(bool inStep = false);
   void step();
   void kick(std::size_t i, double halfStep);
   void writeSnapshot();
@@ -211,7 +214,7 @@ class Simulation {
   std::unique_ptr<Hdf5Writer> output_;
   std::vector<XdmfSnapshot> xdmfSnapshots_;
   std::vector<XdmfImage> xdmfImages_;
-  std::unique_ptr<PairForceBuffers> pairBuffers_;
+  std::unique_ptr<PairPassScratch> pairScratch_;
   std::unique_ptr<ThreadPool> pool_;
   std::chrono::steady_clock::time_point wallStart_, lastProgress_;
 };

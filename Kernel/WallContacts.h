@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "Kernel/ForceTally.h"
 #include "Walls/Wall.h"
 
 namespace dpm {
@@ -11,11 +12,16 @@ namespace dpm {
 struct WallContacts {
   std::vector<std::uint32_t> particle;
   std::vector<Vec3> sliding, rolling;
-  // this step's geometry and the next list, reused every step
-  std::vector<WallContactCandidate> candidates;
-  std::vector<std::vector<WallContactCandidate>> chunkCandidates;  // of the parallel search
-  std::vector<std::uint32_t> nextParticle;
-  std::vector<Vec3> nextSliding, nextRolling;
+  // Scratch of one chunk of slots, reused every step: the wall's force pass runs chunk by chunk
+  // (in parallel) and joins the chunks in slot order.
+  struct Chunk {
+    std::vector<WallContactCandidate> candidates;
+    std::vector<std::uint32_t> particle;
+    std::vector<Vec3> sliding, rolling;
+    ForceTally tally;  // the wall's work on this chunk's particles, their largest overlap
+  };
+  static constexpr std::size_t chunkSize = 1024;
+  std::vector<Chunk> chunks;
 
   // Renumbers after the particle slots changed (oldToNew[old] == UINT32_MAX: removed).
   void remap(const std::vector<std::uint32_t>& oldToNew);

@@ -24,6 +24,7 @@ dpm_add_selftest(ParticleParticleCollisionTimeRestitution ParticleParticleCollis
 dpm_add_selftest(SphereOnPlaneSliding SphereOnPlane --speed 0.01 --mu-s 0.3 --time-max 0.02)
 dpm_add_selftest(SphereOnPlaneRollingResistance SphereOnPlane --speed 0.01 --spin 540.5405405405405 --mu-s 0.5 --mu-r 0.05 --time-max 0.05)
 dpm_add_unit_test(ThreadDeterminismTests ThreadDeterminismTests.cpp)
+dpm_add_unit_test(NeighbourListBlocksTests NeighbourListBlocksTests.cpp)
 dpm_add_unit_test(ContactLawTests ContactLawTests.cpp)
 dpm_add_unit_test(BoundaryTests BoundaryTests.cpp)
 dpm_add_unit_test(KernelPhysicsTests KernelPhysicsTests.cpp)

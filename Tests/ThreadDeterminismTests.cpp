@@ -1,5 +1,6 @@
-// The same scene with 1 and 2 threads must end bit-identical (positions, velocities, spins,
-// energy budget), with all effects on and particles crossing periodic boundaries.
+// The same scene with 1, 2 and 3 threads must end bit-identical (positions, velocities, spins,
+// energy budget, largest overlap), with all effects on, particles crossing periodic boundaries,
+// pairs crossing the blocks of the force pass and wall contacts in more than one chunk.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "Kernel/Simulation.h"
+#include "Kernel/WallContacts.h"
 #include "Walls/PlaneWall.h"
 
 namespace {
@@ -43,6 +45,8 @@ struct Result {
   std::vector<Vec3> x, v, w;
   EnergyBudget e;
   std::uint64_t builds;
+  std::size_t blocks, crossingPairs;
+  double maxOverlap;
 };
 
 Result runWith(int threads) {
@@ -52,24 +56,39 @@ Result runWith(int threads) {
   const char* argv[] = {"FallingBed", "--out", out.c_str(), "--quiet", "--time-max", "2e-3", "--threads", t.c_str()};
   EXPECT_TRUE(bed.configure(8, argv));
   bed.solve();
+  const NeighbourList& nl = bed.neighbourList();
   return {bed.particles().position, bed.particles().velocity, bed.particles().angularVelocity, bed.energy(),
-          bed.neighbourList().builds()};
+          nl.builds(), nl.blocks(), nl.crossingPairs(), bed.maxOverlapRatio()};
 }
 
 bool sameBits(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)) == 0;
 }
 
-TEST(ThreadDeterminism, OneAndTwoThreadsGiveIdenticalResults) {
-  const Result one = runWith(1), two = runWith(2);
+void expectIdentical(const Result& a, const Result& b) {
+  EXPECT_TRUE(sameBits(a.x, b.x));
+  EXPECT_TRUE(sameBits(a.v, b.v));
+  EXPECT_TRUE(sameBits(a.w, b.w));
+  EXPECT_EQ(a.e.dissipated, b.e.dissipated);
+  EXPECT_EQ(a.e.dissipatedNormal, b.e.dissipatedNormal);
+  EXPECT_EQ(a.e.dissipatedRolling, b.e.dissipatedRolling);
+  EXPECT_EQ(a.e.elastic, b.e.elastic);
+  EXPECT_EQ(a.e.wallWork, b.e.wallWork);
+  EXPECT_EQ(a.maxOverlap, b.maxOverlap);
+  EXPECT_EQ(a.builds, b.builds);
+}
+
+TEST(ThreadDeterminism, OneTwoAndThreeThreadsGiveIdenticalResults) {
+  const Result one = runWith(1), two = runWith(2), three = runWith(3);
   ASSERT_EQ(one.x.size(), 1260u);
   EXPECT_GT(one.builds, 1u);  // the list was rebuilt, so histories were carried over
-  EXPECT_TRUE(sameBits(one.x, two.x));
-  EXPECT_TRUE(sameBits(one.v, two.v));
-  EXPECT_TRUE(sameBits(one.w, two.w));
-  EXPECT_EQ(one.e.dissipated, two.e.dissipated);
-  EXPECT_EQ(one.e.elastic, two.e.elastic);
+  EXPECT_GT(one.blocks, 2u);  // the parts the threads share out
+  EXPECT_GT(one.crossingPairs, 100u);
+  EXPECT_GT(one.x.size(), WallContacts::chunkSize);
   EXPECT_GT(one.e.dissipated, 0.0);
+  EXPECT_GT(one.maxOverlap, 0.0);
+  expectIdentical(one, two);
+  expectIdentical(one, three);
 }
 
 }  // namespace

@@ -110,26 +110,32 @@ def check(out, code, stderr, resumed=False):
 
 
 def heap_at_rest(bin_dir, out):
-    """A settled tiny heap left alone for 1e5 steps: no creep, no energy gain."""
+    """A tiny heap that has come to rest, left alone for 1e5 steps: no creep, no energy gain."""
     binary = os.path.join(bin_dir, "Spreading/BladeSpreading")
-    rest = 0.06  # the heap has slumped by then; from here on it is left alone for 1e5 steps
+    earliest_rest, latest_rest = 0.03, 0.072  # the heap falls, slumps and comes to rest (when exactly is chaos)
+    at_rest_speed = 1e-5  # m/s: the fastest particle of a heap at rest
     args = [("3e-3" if previous == "--length" else v) for previous, v in zip([None] + TINY, TINY)]
     args += ["--mu-s", "0.5", "--mu-r", "0.1", "--snapshot-interval", "0.006",
                    "--time-step", "2.4e-7"]
-    code, stderr = settled_then(binary, out, args, time_max=rest + 1e5 * 2.4e-7, tool=False)
+    code, stderr = settled_then(binary, out, args, time_max=latest_rest + 1e5 * 2.4e-7, tool=False)
     assert code == 0, stderr
     check(out, code, stderr, resumed=True)
     with h5py.File(os.path.join(out, "run.h5"), "r") as f:
         snaps = sorted(f["snapshots"])
-        start = next(s for s in snaps if f["snapshots"][s].attrs["time"] >= rest - 1e-9)
+        fastest = {s: np.linalg.norm(f["snapshots"][s]["velocity"][()], axis=1).max() for s in snaps}
+        start = next((s for s in snaps if f["snapshots"][s].attrs["time"] >= earliest_rest
+                      and fastest[s] < at_rest_speed), None)
+        assert start is not None and f["snapshots"][start].attrs["time"] <= latest_rest + 1e-9, \
+            f"the heap did not come to rest by t = {latest_rest} s"
         a, b = f["snapshots"][start], f["snapshots"][snaps[-1]]
         steps = round((b.attrs["time"] - a.attrs["time"]) / 2.4e-7)
         assert np.array_equal(a["id"][()], b["id"][()]), "particles left the bed while at rest"
         creep = np.abs(b["position"][()] - a["position"][()]).max()
-        speed = np.linalg.norm(b["velocity"][()], axis=1).max()
+        speed = fastest[snaps[-1]]
+        rest = a.attrs["time"]
     bound = 0.01 * 12e-6
-    print(f"heap at rest for {steps} steps: largest displacement {creep:.2e} m (bound {bound:.1e} m, 1 % of "
-          f"D_min), fastest particle {speed:.1e} m/s")
+    print(f"heap at rest from t = {rest:.3f} s for {steps} steps: largest displacement {creep:.2e} m (bound "
+          f"{bound:.1e} m, 1 % of D_min), fastest particle {speed:.1e} m/s")
     assert steps >= 99999, steps
     assert creep < bound, creep
 
