@@ -15,7 +15,7 @@ DeletionBoundary::DeletionBoundary(const Vec3& normal, const Vec3& point) : norm
 std::vector<std::uint32_t> DeletionBoundary::collect(const ParticleStore& p) {
   std::vector<std::uint32_t> slots;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!(normal_.dot(p.position[i] - point_) > 0.0)) continue;
+    if (!past(p, i)) continue;
     slots.push_back(std::uint32_t(i));
     mass_ += p.mass[i];
     masses_.push_back(p.mass[i]);

@@ -16,6 +16,13 @@ class DeletionBoundary {
   // zero or non-finite normal.
   DeletionBoundary(const Vec3& normal, const Vec3& point);
 
+  bool past(const ParticleStore& p, std::size_t i) const { return normal_.dot(p.position[i] - point_) > 0.0; }
+  // True when a particle of slots [first, last) is past the plane (the Kernel scans in parallel).
+  bool anyPast(const ParticleStore& p, std::size_t first, std::size_t last) const {
+    for (std::size_t i = first; i < last; ++i)
+      if (past(p, i)) return true;
+    return false;
+  }
   // Slots (ascending) of the particles past the plane; records their masses and diameters. The
   // caller removes these slots (Simulation::removeParticles).
   std::vector<std::uint32_t> collect(const ParticleStore& p);

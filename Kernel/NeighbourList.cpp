@@ -220,7 +220,7 @@ void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double
   }
   if (sliding_) slidingSpring.assign(partner.size(), Vec3::Zero());
   if (rolling_) rollingSpring.assign(partner.size(), Vec3::Zero());
-  carryHistory(oldCount, newToOld);
+  carryHistory(oldCount, newToOld, pool);
   indexBlocks(n);
   reference_ = p.position;
   ++builds_;
@@ -261,9 +261,35 @@ void NeighbourList::indexBlocks(std::size_t n) {
       crossingTo[fill[partner[k]]++] = c;
 }
 
-void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld) {
+void NeighbourList::carryHistoryInPlace(ThreadPool* pool) {
+  const std::size_t n = start.size() - 1;
+  const bool hadSliding = oldSliding_.size() == oldPartner_.size();
+  const bool hadRolling = oldRolling_.size() == oldPartner_.size();
+  auto merge = [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i) {
+      std::uint32_t old = oldStart_[i];
+      const std::uint32_t oldEnd = oldStart_[i + 1];
+      for (std::uint32_t k = start[i]; k < start[i + 1] && old < oldEnd; ++k) {
+        while (old < oldEnd && oldPartner_[old] < partner[k]) ++old;
+        if (old < oldEnd && oldPartner_[old] == partner[k]) {
+          if (sliding_ && hadSliding) slidingSpring[k] = oldSliding_[old];
+          if (rolling_ && hadRolling) rollingSpring[k] = oldRolling_[old];
+          ++old;
+        }
+      }
+    }
+  };
+  if (pool) pool->parallelFor(n, 1024, merge);
+  else merge(0, n, 0);
+}
+
+void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld, ThreadPool* pool) {
   if ((!sliding_ && !rolling_) || oldCount == 0 || oldPartner_.empty()) return;
   const std::size_t n = start.size() - 1;
+  if (!newToOld && oldCount == n) {
+    carryHistoryInPlace(pool);
+    return;
+  }
   oldToNew_.assign(oldCount, removed);
   if (newToOld) {
     for (std::size_t k = 0; k < newToOld->size(); ++k) oldToNew_[(*newToOld)[k]] = std::uint32_t(k);

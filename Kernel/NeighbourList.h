@@ -65,7 +65,10 @@ class NeighbourList {
   // appends the partners of slot i (ascending) with their image codes
   void findPartners(const ParticleStore& p, const PeriodicBox& box, std::size_t i, std::vector<std::uint32_t>& partners,
                     std::vector<std::uint8_t>& images) const;
-  void carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld);
+  void carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld, ThreadPool* pool);
+  // the common case, slots unchanged since the last build: each slot merges its old pairs into its
+  // new ones (both sorted by partner), slots in parallel
+  void carryHistoryInPlace(ThreadPool* pool);
   void indexBlocks(std::size_t n);
 
   bool sliding_ = false, rolling_ = false;

@@ -310,7 +310,13 @@ void Simulation::step() {
   });
   ++steps_;
   particleSteps_ += double(n);
-  for (auto& boundary : deletionBoundaries_) removeParticles(boundary->collect(particles_));
+  for (auto& boundary : deletionBoundaries_) {
+    std::atomic<bool> any{false};  // a parallel scan first: particles are rarely past the plane
+    pool_->parallelFor(particles_.size(), 4096, [&](std::size_t first, std::size_t last, int) {
+      if (!any.load(std::memory_order_relaxed) && boundary->anyPast(particles_, first, last)) any = true;
+    });
+    if (any) removeParticles(boundary->collect(particles_));
+  }
 }
 
 std::size_t Simulation::memoryBytes() const {
