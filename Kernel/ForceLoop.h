@@ -1,7 +1,8 @@
 #pragma once
 // The per-contact loops, instantiated once per composed contact law. Forces on a particle are
-// always summed in the same order: contributions of lower slots first (ascending), then its own
-// pairs (partners ascending), then walls in the order they were added.
+// always summed in the same order, whatever the number of threads: its shares of pairs with lower
+// slots of its own block (ascending), its own pairs (partners ascending), the walls in the order
+// they were added, then its shares of pairs from earlier blocks (ascending).
 #include <algorithm>
 #include <cmath>
 
@@ -17,11 +18,11 @@ namespace dpm {
 namespace detail {
 inline void noteOverlap(double overlap, double smallerRadius, std::uint32_t i, std::uint32_t j, bool wall,
                         ForceTally& tally) {
-  // a cheap test with a margin first; then the ratio itself decides (the first of equal ones is
-  // kept, as merge() does, so the result does not depend on how the work was split)
+  // a cheap test with a margin first; then the ratio itself decides, and of equal ones the lower
+  // slot (as merge() does), so the result does not depend on which thread saw which block first
   if (overlap < tally.maxOverlapRatio * smallerRadius * (2.0 - 1e-9)) return;
   const double ratio = overlap / (2.0 * smallerRadius);
-  if (ratio > tally.maxOverlapRatio) {
+  if (ratio > tally.maxOverlapRatio || (ratio == tally.maxOverlapRatio && i < tally.maxOverlapI)) {
     tally.maxOverlapRatio = ratio;
     tally.maxOverlapI = i;
     tally.maxOverlapJ = j;
@@ -52,7 +53,7 @@ void sizeBuffer(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
-// What a crossing pair gives its partner (as the partner receives it), summed after the block pass.
+// What a crossing pair gives its partner (as the partner receives it), added by addCrossingShares.
 struct PartnerShare {
   Vec3 force, nonConservative, damping, torque, rollingTorque;
 };
@@ -266,17 +267,26 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
       for (; old < oldEnd; ++old) releaseOld(old);
     }
   });
-  wc.particle.clear();
-  wc.sliding.clear();
-  wc.rolling.clear();
+  // the chunks' lists joined in slot order: offsets first, then the copies in parallel
+  std::size_t total = 0;
   for (std::size_t ch = 0; ch < chunks; ++ch) {
-    const WallContacts::Chunk& out = wc.chunks[ch];
-    wc.particle.insert(wc.particle.end(), out.particle.begin(), out.particle.end());
-    wc.sliding.insert(wc.sliding.end(), out.sliding.begin(), out.sliding.end());
-    wc.rolling.insert(wc.rolling.end(), out.rolling.begin(), out.rolling.end());
+    WallContacts::Chunk& out = wc.chunks[ch];
+    out.offset = total;
+    total += out.particle.size();
     tally.wallWork += out.tally.wallWork;
     tally.merge(out.tally);
   }
+  wc.particle.resize(total);
+  wc.sliding.resize(Law::sliding ? total : 0);
+  wc.rolling.resize(Law::rolling ? total : 0);
+  pool.parallelFor(chunks, 1, [&](std::size_t firstChunk, std::size_t lastChunk, int) {
+    for (std::size_t ch = firstChunk; ch < lastChunk; ++ch) {
+      const WallContacts::Chunk& out = wc.chunks[ch];
+      std::copy(out.particle.begin(), out.particle.end(), wc.particle.begin() + out.offset);
+      if constexpr (Law::sliding) std::copy(out.sliding.begin(), out.sliding.end(), wc.sliding.begin() + out.offset);
+      if constexpr (Law::rolling) std::copy(out.rolling.begin(), out.rolling.end(), wc.rolling.begin() + out.offset);
+    }
+  });
 }
 
 // Energy stored in all contacts now: normal springs, adhesion potentials, tangential springs.

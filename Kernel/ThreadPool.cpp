@@ -17,7 +17,7 @@ void await(Ready ready) {
 }
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads) : shares_(std::size_t(std::max(1, threads))) {
   for (int w = 1; w < std::max(1, threads); ++w) workers_.emplace_back([this, w] { workerLoop(w); });
 }
 

@@ -19,6 +19,7 @@ struct WallContacts {
     std::vector<std::uint32_t> particle;
     std::vector<Vec3> sliding, rolling;
     ForceTally tally;  // the wall's work on this chunk's particles, their largest overlap
+    std::size_t offset = 0;  // where the chunk's contacts go in the joined list
   };
   static constexpr std::size_t chunkSize = 1024;
   std::vector<Chunk> chunks;
