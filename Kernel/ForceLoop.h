@@ -296,7 +296,7 @@ double storedContactEnergy(const ParticleStore& p, const NeighbourList& nl, cons
                            std::vector<WallContacts>& wallContacts, double largestRadius) {
   double e = 0.0;
   const Vec3 zero = Vec3::Zero();
-  for (std::size_t i = 0; i < p.size(); ++i)
+  for (std::size_t i = 0; i < std::min(p.size(), nl.listedSlots()); ++i)
     for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
       const PairParameters& pp = table.pair(p.species[i], p.species[j]);

@@ -292,7 +292,8 @@ void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::ui
   }
   oldToNew_.assign(oldCount, removed);
   if (newToOld) {
-    for (std::size_t k = 0; k < newToOld->size(); ++k) oldToNew_[(*newToOld)[k]] = std::uint32_t(k);
+    for (std::size_t k = 0; k < newToOld->size(); ++k)  // slots past oldCount were added since: no history
+      if ((*newToOld)[k] < oldCount) oldToNew_[(*newToOld)[k]] = std::uint32_t(k);
   } else {
     for (std::size_t k = 0; k < std::min(oldCount, n); ++k) oldToNew_[k] = std::uint32_t(k);
   }

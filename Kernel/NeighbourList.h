@@ -37,6 +37,8 @@ class NeighbourList {
              const std::vector<std::uint32_t>* newToOld = nullptr, ThreadPool* pool = nullptr);
 
   std::size_t pairs() const { return partner.size(); }
+  // Slots the list was built for (particles added since have no pairs until the next build).
+  std::size_t listedSlots() const { return start.empty() ? 0 : start.size() - 1; }
   // The list as it stands (with its springs and reference positions), for restarts.
   std::size_t memoryBytes() const;  // the list, its history and its scratch (capacity)
   void writeState(RestartWriter& w) const;

@@ -335,7 +335,7 @@ std::size_t Simulation::memoryBytes() const {
 std::size_t Simulation::contactCount() const {
   std::size_t count = 0;
   for (const WallContacts& wc : wallContacts_) count += wc.particle.size();
-  for (std::size_t i = 0; i < particles_.size(); ++i)
+  for (std::size_t i = 0; i < std::min(particles_.size(), neighbours_.listedSlots()); ++i)
     for (std::uint32_t k = neighbours_.start[i]; k < neighbours_.start[i + 1]; ++k) {
       const std::uint32_t j = neighbours_.partner[k];
       const double reach = particles_.radius[i] + particles_.radius[j];

@@ -353,6 +353,30 @@ TEST(NeighbourList, SpringsSurvivePermutationAndRemovalWithSlidingSignFlip) {
   EXPECT_EQ(nl.rollingSpring[0], Vec3::Zero());
 }
 
+TEST(NeighbourList, RemovalAfterAnInsertionKeepsTheSurvivorsHistory) {
+  const double r = 10e-6, skin = 2e-6;
+  ParticleStore p;
+  p.add(Vec3(0, 0, 0), Vec3::Zero(), r, test::density, 0);
+  p.add(Vec3(1.99 * r, 0, 0), Vec3::Zero(), r, test::density, 0);
+  PeriodicBox box;
+  NeighbourList nl;
+  nl.configure(true, false);
+  nl.setSkin(skin);
+  nl.build(p, box, 0.0);
+  ASSERT_EQ(nl.pairs(), 1u);
+  nl.slidingSpring[0] = Vec3(1, 2, 3);
+  // two particles added since that build; the first of them is removed before the next build
+  p.add(Vec3(0, 0, 50 * r), Vec3::Zero(), r, test::density, 0);
+  p.add(Vec3(0, 1.99 * r, 0), Vec3::Zero(), r, test::density, 0);  // touches slot 0
+  const std::vector<std::uint32_t> kept{0, 1, 3};
+  p.permute(kept);
+  nl.build(p, box, 0.0, &kept);
+  ASSERT_EQ(nl.pairs(), 2u);
+  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 0, 1)], Vec3(1, 2, 3));
+  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 0, 2)], Vec3::Zero());
+  EXPECT_EQ(nl.listedSlots(), 3u);
+}
+
 // --- removal ----------------------------------------------------------------------------------
 
 struct RemovalRun {
