@@ -261,23 +261,26 @@ void NeighbourList::indexBlocks(std::size_t n) {
       crossingTo[fill[partner[k]]++] = c;
 }
 
+void NeighbourList::takeSprings(std::size_t i, const std::uint32_t* partners, const Vec3* sliding,
+                                const Vec3* rolling, std::uint32_t first, std::uint32_t last) {
+  std::uint32_t c = first;
+  for (std::uint32_t k = start[i]; k < start[i + 1] && c < last; ++k) {
+    while (c < last && partners[c] < partner[k]) ++c;
+    if (c < last && partners[c] == partner[k]) {
+      if (sliding) slidingSpring[k] = sliding[c];
+      if (rolling) rollingSpring[k] = rolling[c];
+      ++c;
+    }
+  }
+}
+
 void NeighbourList::carryHistoryInPlace(ThreadPool* pool) {
   const std::size_t n = start.size() - 1;
-  const bool hadSliding = oldSliding_.size() == oldPartner_.size();
-  const bool hadRolling = oldRolling_.size() == oldPartner_.size();
+  const Vec3* sliding = sliding_ && oldSliding_.size() == oldPartner_.size() ? oldSliding_.data() : nullptr;
+  const Vec3* rolling = rolling_ && oldRolling_.size() == oldPartner_.size() ? oldRolling_.data() : nullptr;
   auto merge = [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t i = first; i < last; ++i) {
-      std::uint32_t old = oldStart_[i];
-      const std::uint32_t oldEnd = oldStart_[i + 1];
-      for (std::uint32_t k = start[i]; k < start[i + 1] && old < oldEnd; ++k) {
-        while (old < oldEnd && oldPartner_[old] < partner[k]) ++old;
-        if (old < oldEnd && oldPartner_[old] == partner[k]) {
-          if (sliding_ && hadSliding) slidingSpring[k] = oldSliding_[old];
-          if (rolling_ && hadRolling) rollingSpring[k] = oldRolling_[old];
-          ++old;
-        }
-      }
-    }
+    for (std::size_t i = first; i < last; ++i)
+      takeSprings(i, oldPartner_.data(), sliding, rolling, oldStart_[i], oldStart_[i + 1]);
   };
   if (pool) pool->parallelFor(n, 1024, merge);
   else merge(0, n, 0);
@@ -336,15 +339,8 @@ void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::ui
         if (sliding_) std::swap(carriedSliding_[b - 1], carriedSliding_[b]);
         if (rolling_) std::swap(carriedRolling_[b - 1], carriedRolling_[b]);
       }
-    std::uint32_t c = b0;
-    for (std::uint32_t k = start[i]; k < start[i + 1] && c < b1; ++k) {
-      while (c < b1 && carriedPartner_[c] < partner[k]) ++c;
-      if (c < b1 && carriedPartner_[c] == partner[k]) {
-        if (sliding_) slidingSpring[k] = carriedSliding_[c];
-        if (rolling_) rollingSpring[k] = carriedRolling_[c];
-        ++c;
-      }
-    }
+    takeSprings(i, carriedPartner_.data(), sliding_ ? carriedSliding_.data() : nullptr,
+                rolling_ ? carriedRolling_.data() : nullptr, b0, b1);
   }
 }
 

@@ -71,6 +71,10 @@ class NeighbourList {
   // the common case, slots unchanged since the last build: each slot merges its old pairs into its
   // new ones (both sorted by partner), slots in parallel
   void carryHistoryInPlace(ThreadPool* pool);
+  // Gives the new pairs of slot i the springs of the old entries [first, last) with the same partner
+  // (both sorted by partner); `sliding` or `rolling` null: that spring is not carried.
+  void takeSprings(std::size_t i, const std::uint32_t* partners, const Vec3* sliding, const Vec3* rolling,
+                   std::uint32_t first, std::uint32_t last);
   void indexBlocks(std::size_t n);
 
   bool sliding_ = false, rolling_ = false;

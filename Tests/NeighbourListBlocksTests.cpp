@@ -70,7 +70,7 @@ TEST(NeighbourListBlocks, CrossingPairsAreIndexedOnceInOrder) {
   }
 }
 
-TEST(NeighbourListBlocks, BlockSizeDependsOnTheParticleCountOnly) {
+TEST(NeighbourListBlocks, BlockSizeGrowsWithTheParticleCountWithinItsBounds) {
   std::size_t last = 0;
   for (std::size_t n : {10, 1000, 10000, 17169, 100000, 1000000}) {
     const std::size_t b = NeighbourList::blockSizeFor(n);
