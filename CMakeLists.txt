@@ -16,8 +16,12 @@ find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 
+# Layers, lowest first (docs/architecture.md; scripts/check_layers.py enforces them).
+add_subdirectory(Base)
 add_subdirectory(Species)
 add_subdirectory(Walls)
+add_subdirectory(IO)
+add_subdirectory(Boundaries)
 add_subdirectory(Kernel)
 add_subdirectory(Analysis)
 
@@ -28,6 +32,7 @@ function(dpm_add_driver NAME)
 endfunction()
 
 add_subdirectory(Drivers)
+add_subdirectory(Study)
 
 include(CTest)
 if(BUILD_TESTING)

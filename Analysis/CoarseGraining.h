@@ -12,8 +12,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "Kernel/ParticleStore.h"
-#include "Kernel/PeriodicBox.h"
+#include "Base/ParticleStore.h"
+#include "Boundaries/PeriodicBox.h"
 
 namespace dpm {
 

@@ -1,5 +1,4 @@
 add_subdirectory(SelfTests)
 add_subdirectory(Spreading)
 add_subdirectory(Examples)
-add_subdirectory(Study)
 add_subdirectory(Benchmarks)

@@ -12,6 +12,7 @@
 #include "Kernel/ThreadPool.h"
 #include "Kernel/WallContacts.h"
 #include "Species/ContactLaw.h"
+#include "Species/SpeciesTable.h"
 
 namespace dpm {
 

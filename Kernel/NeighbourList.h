@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "Kernel/ParticleStore.h"
-#include "Kernel/PeriodicBox.h"
-#include "Kernel/RestartFile.h"
+#include "Base/ParticleStore.h"
+#include "Boundaries/PeriodicBox.h"
+#include "IO/RestartFile.h"
 #include "Kernel/ThreadPool.h"
 
 namespace dpm {

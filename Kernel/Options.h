@@ -10,7 +10,7 @@
 
 #include <boost/program_options.hpp>
 
-#include "Kernel/JsonWriter.h"
+#include "IO/JsonWriter.h"
 
 namespace dpm {
 

@@ -10,9 +10,9 @@
 #include <limits>
 #include <sstream>
 
-#include "Kernel/AtomicFile.h"
+#include "IO/AtomicFile.h"
 #include "Kernel/ForceLoop.h"
-#include "Kernel/Hdf5Writer.h"
+#include "IO/Hdf5Writer.h"
 
 namespace dpm {
 

@@ -12,17 +12,18 @@
 #include <string>
 #include <vector>
 
-#include "Kernel/DeletionBoundary.h"
+#include "Base/PhysicalConstants.h"
+#include "Boundaries/DeletionBoundary.h"
 #include "Kernel/EnergyBudget.h"
-#include "Kernel/JsonWriter.h"
+#include "IO/JsonWriter.h"
 #include "Kernel/NeighbourList.h"
 #include "Kernel/Options.h"
-#include "Kernel/ParticleStore.h"
-#include "Kernel/PeriodicBox.h"
+#include "Base/ParticleStore.h"
+#include "Boundaries/PeriodicBox.h"
 #include "Kernel/ThreadPool.h"
 #include "Kernel/WallContacts.h"
-#include "Kernel/XdmfWriter.h"
-#include "Species/PairParameters.h"
+#include "IO/XdmfWriter.h"
+#include "Species/SpeciesTable.h"
 #include "Walls/Wall.h"
 
 namespace dpm {
@@ -169,7 +170,7 @@ class Simulation {
   std::vector<WallContacts> wallContacts_;
   std::vector<std::unique_ptr<DeletionBoundary>> deletionBoundaries_;
   NeighbourList neighbours_;
-  Vec3 gravity_ = Vec3(0.0, 0.0, -9.81);
+  Vec3 gravity_ = Vec3(0.0, 0.0, -standardGravity);
   bool sliding_ = false, rolling_ = false, adhesion_ = false;
   bool structureChanged_ = true;
   double largestRadius_ = 0.0;  // of the particles at the last rebuild

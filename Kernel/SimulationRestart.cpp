@@ -7,9 +7,10 @@
 #include <set>
 #include <sstream>
 
-#include "Kernel/AtomicFile.h"
-#include "Kernel/Hdf5Writer.h"
-#include "Kernel/RestartFile.h"
+#include "IO/AtomicFile.h"
+#include "IO/Hdf5Writer.h"
+#include "IO/ParticleStoreRestart.h"
+#include "IO/RestartFile.h"
 #include "Kernel/Simulation.h"
 
 namespace dpm {
@@ -50,7 +51,7 @@ void Simulation::writeRestart(const std::string& path) const {
   std::ostringstream rng;
   rng << random_;
   w.put(rng.str());
-  particles_.writeState(w);
+  writeParticles(w, particles_);
   w.put(dissipation_.total);
   w.put(dissipation_.normal);
   w.put(dissipation_.rolling);
@@ -102,7 +103,7 @@ void Simulation::readRestart(RestartReader& r) {
   structureChanged_ = r.getUint() != 0;
   std::istringstream rng(r.getString());
   rng >> random_;
-  particles_.readState(r);
+  readParticles(r, particles_);
   r.get(dissipation_.total);
   r.get(dissipation_.normal);
   r.get(dissipation_.rolling);

@@ -1,6 +1,6 @@
 #pragma once
 // What a contact law needs to know about one contact, and what it gives back.
-#include "Kernel/Vec3.h"
+#include "Base/Vec3.h"
 
 namespace dpm {
 

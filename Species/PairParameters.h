@@ -29,25 +29,4 @@ struct PairParameters {
   }
 };
 
-// Species and their pairwise constants. Pair (a, b) defaults to species a's constants when a == b
-// and to the mean of both species' constants otherwise; set() overrides any pair.
-class SpeciesTable {
- public:
-  std::size_t add(const SpeciesParameters& s);
-  void set(std::size_t a, std::size_t b, const SpeciesParameters& mixed);
-  std::size_t size() const { return species_.size(); }
-  const SpeciesParameters& operator[](std::size_t a) const { return species_[a]; }
-  const SpeciesParameters& mixed(std::size_t a, std::size_t b) const { return mixed_[a * size() + b]; }
-  const PairParameters& pair(std::size_t a, std::size_t b) const { return pairs_[a * size() + b]; }
-  const PairParameters* pairData() const { return pairs_.data(); }
-  bool usesSliding() const;
-  bool usesRolling() const;
-  bool usesAdhesion() const;
-
- private:
-  std::vector<SpeciesParameters> species_;
-  std::vector<SpeciesParameters> mixed_;
-  std::vector<PairParameters> pairs_;
-};
-
 }  // namespace dpm

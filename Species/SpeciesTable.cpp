@@ -1,4 +1,4 @@
-#include "Species/PairParameters.h"
+#include "Species/SpeciesTable.h"
 
 namespace dpm {
 

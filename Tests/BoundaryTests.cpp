@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "Kernel/DeletionBoundary.h"
-#include "Kernel/InsertionBoundary.h"
-#include "Kernel/ParticleSizeDistribution.h"
+#include "Boundaries/DeletionBoundary.h"
+#include "Boundaries/RandomFill.h"
+#include "Boundaries/ParticleSizeDistribution.h"
 
 using namespace dpm;
 
@@ -200,18 +200,18 @@ namespace {
 struct PeriodicScene {
   PeriodicBox box;
   ParticleStore p;
-  InsertionResult result;
+  FillResult result;
   Vec3 lo = Vec3(0, 0, 0), hi = Vec3(1 * mm, 0.5 * mm, 1 * mm);
   double target = 0.1 * mm * mm * mm;
   explicit PeriodicScene(std::uint64_t seed, int attempts = 200) {
     box.setPeriodic(1, 0.0, 0.5 * mm);
     std::mt19937_64 rng(seed);
-    result = InsertionBoundary::fill(p, box, paperPsd(), lo, hi, target, density, 3, rng, attempts);
+    result = RandomFill::fill(p, box, paperPsd(), lo, hi, target, density, 3, rng, attempts);
   }
 };
 }  // namespace
 
-TEST(InsertionBoundary, FillsAPeriodicBoxWithoutOverlap) {
+TEST(RandomFill, FillsAPeriodicBoxWithoutOverlap) {
   const PeriodicScene s(11);
   const ParticleStore& p = s.p;
   const double largest = volumeOf(79 * um);
@@ -250,7 +250,7 @@ TEST(InsertionBoundary, FillsAPeriodicBoxWithoutOverlap) {
 
 // With enough tries the 20% solid fraction fits without growth: the grid rejects no free spot
 // that a brute-force search would find often enough to matter.
-TEST(InsertionBoundary, EnoughAttemptsNeedNoGrowth) {
+TEST(RandomFill, EnoughAttemptsNeedNoGrowth) {
   const PeriodicScene s(11, 100000);
   std::printf("with 1e5 tries: %zu particles, volume %.6f of the target, box height %.3f mm\n", s.result.inserted,
               s.result.volume / s.target, s.result.hi.z() / mm);
@@ -259,7 +259,7 @@ TEST(InsertionBoundary, EnoughAttemptsNeedNoGrowth) {
   EXPECT_GE(smallestRelativeGap(s.p, s.box), -1e-12);
 }
 
-TEST(InsertionBoundary, SameSeedSameParticles) {
+TEST(RandomFill, SameSeedSameParticles) {
   const PeriodicScene a(5), b(5), c(6);
   ASSERT_EQ(a.p.size(), b.p.size());
   for (std::size_t i = 0; i < a.p.size(); ++i) {
@@ -269,7 +269,7 @@ TEST(InsertionBoundary, SameSeedSameParticles) {
   EXPECT_NE(a.p.position[0], c.p.position[0]);
 }
 
-TEST(InsertionBoundary, GrowsTheBoxWhenFullAndAvoidsExistingParticles) {
+TEST(RandomFill, GrowsTheBoxWhenFullAndAvoidsExistingParticles) {
   PeriodicBox box;  // no periodic axis
   ParticleStore p;
   // Existing particles, one larger than dmax, inside and across the insertion box.
@@ -279,7 +279,7 @@ TEST(InsertionBoundary, GrowsTheBoxWhenFullAndAvoidsExistingParticles) {
   const Vec3 lo(0, 0, 0), hi(0.4 * mm, 0.4 * mm, 0.1 * mm);
   const double target = 0.04 * mm * mm * mm;  // 2.5 times the box volume
   std::mt19937_64 rng(3);
-  const InsertionResult r = InsertionBoundary::fill(p, box, paperPsd(), lo, hi, target, density, 1, rng, 50);
+  const FillResult r = RandomFill::fill(p, box, paperPsd(), lo, hi, target, density, 1, rng, 50);
   std::printf("grown box: height %.4f mm for %zu particles\n", r.hi.z() / mm, r.inserted);
   EXPECT_GT(r.hi.z(), 0.3 * mm);
   EXPECT_EQ(r.hi.x(), hi.x());
@@ -297,12 +297,12 @@ TEST(InsertionBoundary, GrowsTheBoxWhenFullAndAvoidsExistingParticles) {
   EXPECT_GE(smallestRelativeGap(p, box), -1e-12);
 }
 
-TEST(InsertionBoundary, PaperHeap) {
+TEST(RandomFill, PaperHeap) {
   PeriodicBox box;
   box.setPeriodic(1, 0.0, 1 * mm);
   ParticleStore p;
   std::mt19937_64 rng(1);
-  const InsertionResult r = InsertionBoundary::fill(p, box, paperPsd(), Vec3(0.5 * mm, 0, 0),
+  const FillResult r = RandomFill::fill(p, box, paperPsd(), Vec3(0.5 * mm, 0, 0),
                                                     Vec3(2.5 * mm, 1 * mm, 0.5 * mm), paperVolume, density, 0, rng);
   std::printf("paper heap: %zu particles, volume %.6f of 0.7 mm^3, height %.3f mm\n", r.inserted, r.volume / paperVolume,
               r.hi.z() / mm);
@@ -311,20 +311,20 @@ TEST(InsertionBoundary, PaperHeap) {
   EXPECT_GT(r.hi.z(), 0.5 * mm);  // 0.7 mm^3 does not fit in 1 mm^3 by random insertion
 }
 
-TEST(InsertionBoundary, BadInputThrows) {
+TEST(RandomFill, BadInputThrows) {
   PeriodicBox box;
   ParticleStore p;
   std::mt19937_64 rng(1);
   const auto psd = paperPsd();
   const Vec3 lo(0, 0, 0);
-  EXPECT_THROW(InsertionBoundary::fill(p, box, psd, lo, Vec3(50 * um, 1 * mm, 1 * mm), 1e-12, density, 0, rng),
+  EXPECT_THROW(RandomFill::fill(p, box, psd, lo, Vec3(50 * um, 1 * mm, 1 * mm), 1e-12, density, 0, rng),
                std::invalid_argument);
-  EXPECT_THROW(InsertionBoundary::fill(p, box, psd, lo, Vec3(1 * mm, 1 * mm, 0), 1e-12, density, 0, rng),
+  EXPECT_THROW(RandomFill::fill(p, box, psd, lo, Vec3(1 * mm, 1 * mm, 0), 1e-12, density, 0, rng),
                std::invalid_argument);
-  EXPECT_THROW(InsertionBoundary::fill(p, box, psd, lo, Vec3(1 * mm, 1 * mm, 1 * mm), 1e-12, 0.0, 0, rng),
+  EXPECT_THROW(RandomFill::fill(p, box, psd, lo, Vec3(1 * mm, 1 * mm, 1 * mm), 1e-12, 0.0, 0, rng),
                std::invalid_argument);
   EXPECT_EQ(p.size(), 0u);
-  EXPECT_EQ(InsertionBoundary::fill(p, box, psd, lo, Vec3(1 * mm, 1 * mm, 1 * mm), 0.0, density, 0, rng).inserted, 0u);
+  EXPECT_EQ(RandomFill::fill(p, box, psd, lo, Vec3(1 * mm, 1 * mm, 1 * mm), 0.0, density, 0, rng).inserted, 0u);
 }
 
 // --- deletion ----------------------------------------------------------------------------------

@@ -56,7 +56,7 @@ dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
 add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_master_curve_test.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/fit_master_curve)
 add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
 
-# The Study tool (Drivers/Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
+# The Study tool (Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
 # killed case resumed or rerun, collection); the tiny study run locally with one case killed by
 # SIGKILL and resumed (about 1 min); the same study through a local SLURM cluster (77: skipped).
 add_test(NAME study.unit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
@@ -84,3 +84,6 @@ add_test(NAME benchmark.AccuracyCostTiny COMMAND /usr/bin/python3 ${CMAKE_CURREN
 add_test(NAME energy.DissipationByCause
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dissipation_channels.py ${PROJECT_BINARY_DIR}/Drivers
                  ${CMAKE_CURRENT_BINARY_DIR}/dissipation)
+
+# The include layers (docs/architecture.md): no include from a lower layer to a higher one.
+add_test(NAME layers.NoUpwardInclude COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 
 #include "Species/ContactLaw.h"
 #include "Species/PairParameters.h"
+#include "Species/SpeciesTable.h"
 #include "Species/SpeciesParameters.h"
 
 namespace dpm {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include "Analysis/LayerUniformity.h"
-#include "Kernel/Hdf5Writer.h"
+#include "Analysis/Spreading/LayerUniformity.h"
+#include "IO/Hdf5Writer.h"
 
 namespace dpm {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "Analysis/MasterCurveFit.h"
+#include "Analysis/Spreading/MasterCurveFit.h"
 
 namespace dpm {
 namespace {

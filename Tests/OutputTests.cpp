@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "Kernel/AtomicFile.h"
-#include "Kernel/Hdf5Writer.h"
-#include "Kernel/JsonWriter.h"
-#include "Kernel/ParticleStore.h"
+#include "IO/AtomicFile.h"
+#include "IO/Hdf5Writer.h"
+#include "IO/JsonWriter.h"
+#include "Base/ParticleStore.h"
 
 namespace dpm {
 namespace {

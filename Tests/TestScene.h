@@ -60,7 +60,7 @@ class Scene : public Simulation {
 };
 
 constexpr double density = 4430.0;
-constexpr double gravity = 9.81;
+constexpr double gravity = standardGravity;
 
 // Species with collision time tc and restitution e for a pair of effective mass mEff.
 inline SpeciesParameters makeSpecies(double tc, double e, double mEff, double muS = 0.0, double muR = 0.0,

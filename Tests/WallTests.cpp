@@ -18,7 +18,7 @@ namespace {
 
 using namespace dpm;
 
-constexpr double g = 9.81;
+constexpr double g = standardGravity;
 constexpr double radius = 20e-6;
 
 void expectRelative(double actual, double expected, double tol) {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "Kernel/Hdf5Writer.h"
-#include "Kernel/ParticleStore.h"
-#include "Kernel/XdmfWriter.h"
+#include "IO/Hdf5Writer.h"
+#include "Base/ParticleStore.h"
+#include "IO/XdmfWriter.h"
 
 namespace dpm {
 namespace {

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The tiny study (Drivers/Study/presets/tiny.ini: 4 cases of the tiny BladeSpreading scene) run
+"""The tiny study (Study/presets/tiny.ini: 4 cases of the tiny BladeSpreading scene) run
 locally with 2 jobs; one case's driver is killed with SIGKILL half-way (after 2.5 s of its CPU
 time; a whole run takes about 6-8 s), the rerun completes it (from run.restart if the driver offers
 --restart, else afresh), and its summary.json must equal that of an uninterrupted run of the same
@@ -20,7 +20,7 @@ from driver_process import find_driver  # noqa: E402
 
 SOURCE, BUILD = (os.path.abspath(a) for a in sys.argv[1:3])
 OUT = os.path.join(BUILD, "Tests", "study", "local-tiny")
-STUDY = [sys.executable, os.path.join(SOURCE, "Drivers", "Study", "study.py"), "--preset", "tiny", "--out", OUT]
+STUDY = [sys.executable, os.path.join(SOURCE, "Study", "study.py"), "--preset", "tiny", "--out", OUT]
 ENV = dict(os.environ, DPM_BUILD_DIR=BUILD)
 TARGET = "mu-s0.1_mu-r0.005"
 SKIPPED = {"wall_seconds", "particle_steps_per_second", "parameters.out"}

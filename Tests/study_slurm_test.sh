@@ -35,7 +35,7 @@ code=0
 export SLURM_CONF=$scratch/slurm.conf
 echo "cluster up in $(( ($(date +%s%3N) - start) / 1000 )) s"
 
-study=(/usr/bin/python3 "$source_dir/Drivers/Study/study.py" --preset tiny --out "$out" --scheduler slurm)
+study=(/usr/bin/python3 "$source_dir/Study/study.py" --preset tiny --out "$out" --scheduler slurm)
 export DPM_BUILD_DIR=$build_dir
 start=$(date +%s%3N)
 "${study[@]}" --select mu-s=0.1 --wait --jobs 2 || fail "the --wait submission did not finish both cases"
@@ -53,7 +53,7 @@ for _ in $(seq 600); do
 done
 [ -z "$(squeue -h -j "$job" 2> /dev/null)" ] || fail "job $job still queued after 10 minutes"
 echo "two cases without --wait: $(( ($(date +%s%3N) - start) / 1000 )) s"
-/usr/bin/python3 "$source_dir/Drivers/Study/study.py" collect --out "$out" || fail "collect failed"
+/usr/bin/python3 "$source_dir/Study/study.py" collect --out "$out" || fail "collect failed"
 
 /usr/bin/python3 - "$out" <<'EOF' || fail "the collected results"
 import csv, json, os, sys

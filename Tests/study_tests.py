@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Tests of the Study tool (Drivers/Study/) that need no real simulation: the expansion of the
+"""Tests of the Study tool (Study/) that need no real simulation: the expansion of the
 paper's Table 2, the study file's errors, local runs of a fake driver (failures, a killed case
 resumed from its restart file or rerun without one, changed options), collection and the fit.
 usage: study_tests.py SOURCE_DIR BUILD_DIR"""
@@ -17,13 +17,13 @@ import unittest
 SOURCE, BUILD = (os.path.abspath(a) for a in sys.argv[1:3])
 sys.argv[1:3] = []
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-sys.path.insert(0, os.path.join(SOURCE, "Drivers", "Study"))
+sys.path.insert(0, os.path.join(SOURCE, "Study"))
 import slurm_backend  # noqa: E402
 import study_file  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from driver_process import find_driver  # noqa: E402
 
-STUDY = [sys.executable, os.path.join(SOURCE, "Drivers", "Study", "study.py")]
+STUDY = [sys.executable, os.path.join(SOURCE, "Study", "study.py")]
 FAKE = os.path.join(SOURCE, "Tests", "study_fake_driver.py")
 TABLE2 = {"tool": ["blade", "roller"], "mu-s": ["0.5", "0.4", "0.3", "0.25", "0.2", "0.1", "0.05"],
           "mu-r": ["0.4", "0.3", "0.2", "0.1", "0.05", "0.005"], "bond-number": ["0", "4", "15"],

@@ -16,7 +16,7 @@
 #include <utility>
 #include <vector>
 
-#include "Kernel/ParticleStore.h"
+#include "Base/ParticleStore.h"
 
 namespace dpm {
 

@@ -5,7 +5,7 @@
 //                       --settle-time-max 1 --time-max 0.04 --restart-interval 0 --out out/heap-paper
 #include "Drivers/Benchmarks/BenchmarkReport.h"
 #include "Drivers/Spreading/SpreadingParameters.h"
-#include "Kernel/SnapshotReader.h"
+#include "IO/SnapshotReader.h"
 #include "Walls/ConvexPolyhedronWall.h"
 #include "Walls/PlaneWall.h"
 

@@ -5,8 +5,8 @@
 
 #include "Drivers/Benchmarks/BenchmarkReport.h"
 #include "Drivers/Spreading/SpreadingParameters.h"
-#include "Kernel/InsertionBoundary.h"
-#include "Kernel/ParticleSizeDistribution.h"
+#include "Boundaries/RandomFill.h"
+#include "Boundaries/ParticleSizeDistribution.h"
 #include "Walls/PlaneWall.h"
 
 using namespace dpm;
@@ -33,7 +33,7 @@ class BedCell : public Simulation {
     periodicBox().setPeriodic(1, 0.0, cellWidth);
     addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
     const double volume = 1000.0 * psd.meanVolume();
-    InsertionBoundary::fill(particles(), periodicBox(), psd, Vec3(0, 0, 0),
+    RandomFill::fill(particles(), periodicBox(), psd, Vec3(0, 0, 0),
                             Vec3(cellWidth, cellWidth, volume / (cellWidth * cellWidth * 0.35)), volume,
                             scene_.density, 0, random());
   }

@@ -3,8 +3,8 @@
 // restitution (normal and tangential), contact duration, rebound angle and spin, largest overlap.
 #include <cmath>
 
-#include "Kernel/JsonWriter.h"
-#include "Kernel/Vec3.h"
+#include "IO/JsonWriter.h"
+#include "Base/Vec3.h"
 
 namespace dpm {
 

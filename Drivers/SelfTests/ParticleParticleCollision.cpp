@@ -1,7 +1,7 @@
 // Sphere 1 (--radius) hits sphere 2 (--radius2, at rest at the origin) at --speed, --angle degrees
 // from the line of centres (z), with --spin about y.
 #include "Drivers/SelfTests/CollisionRecorder.h"
-#include "Drivers/SelfTests/SpeciesOptions.h"
+#include "Kernel/SpeciesOptions.h"
 #include "Kernel/Simulation.h"
 
 using namespace dpm;

@@ -1,7 +1,7 @@
 // One sphere hits the flat wall z = 0 at --speed, --angle degrees from the normal, with --spin
 // about y (positive: rolls forward, +x, without slip when spin = speed/radius).
 #include "Drivers/SelfTests/CollisionRecorder.h"
-#include "Drivers/SelfTests/SpeciesOptions.h"
+#include "Kernel/SpeciesOptions.h"
 #include "Kernel/Simulation.h"
 #include "Walls/PlaneWall.h"
 

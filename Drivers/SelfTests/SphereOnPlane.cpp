@@ -1,7 +1,7 @@
 // A sphere resting on a plane inclined by --incline degrees (downhill is +x), launched along the
 // plane with --speed and --spin about y (positive: rolls forward without slip at spin = speed/radius).
 // Reports when it starts to roll without slip, and where and when it comes to rest.
-#include "Drivers/SelfTests/SpeciesOptions.h"
+#include "Kernel/SpeciesOptions.h"
 #include "Kernel/Simulation.h"
 #include "Walls/PlaneWall.h"
 
@@ -26,7 +26,7 @@ class SphereOnPlane : public Simulation {
   void setupInitialConditions() override {
     const SpeciesParameters s = species_.make(sphereMass(radius_, species_.density));
     species().add(s);
-    const double a = incline_ * M_PI / 180.0, g = 9.81;
+    const double a = incline_ * M_PI / 180.0, g = standardGravity;
     setGravity(Vec3(g * std::sin(a), 0, -g * std::cos(a)));
     addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
     // start at the static overlap under the normal load (gravity plus adhesion)

@@ -4,6 +4,7 @@
 // and a faster tool, a few minutes on 2 cores) and `paper` (the full scene, about 17200 particles).
 #include <string>
 
+#include "Base/PhysicalConstants.h"
 #include "Kernel/Options.h"
 #include "Species/SpeciesParameters.h"
 
@@ -32,7 +33,7 @@ struct SpreadingParameters {
   void finalise(const Options& o);
   SpeciesParameters species() const;
   // Bo_50 = 9 gamma / (4 rho D50^2 g)
-  double surfaceEnergyFromBondNumber(double bo) const { return bo * 4.0 * density * d50 * d50 * 9.81 / 9.0; }
+  double surfaceEnergyFromBondNumber(double bo) const { return bo * 4.0 * density * d50 * d50 * standardGravity / 9.0; }
 };
 
 }  // namespace dpm

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <iostream>
 
-#include "Analysis/LayerUniformity.h"
-#include "Kernel/Hdf5Writer.h"
-#include "Kernel/InsertionBoundary.h"
+#include "Analysis/Spreading/LayerUniformity.h"
+#include "IO/Hdf5Writer.h"
+#include "Boundaries/RandomFill.h"
 #include "Walls/PlaneWall.h"
 
 namespace dpm {
@@ -38,7 +38,7 @@ void SpreadingSimulation::setupInitialConditions() {
   addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
   deletion_ = &addDeletionBoundary(Vec3(1, 0, 0), Vec3(s.length, 0, 0));
   const double height = s.powderVolume / ((s.heapXMax - s.heapXMin) * s.width * s.insertionPacking);
-  const InsertionResult r = InsertionBoundary::fill(particles(), periodicBox(), *psd_, Vec3(s.heapXMin, 0, 0),
+  const FillResult r = RandomFill::fill(particles(), periodicBox(), *psd_, Vec3(s.heapXMin, 0, 0),
                                                     Vec3(s.heapXMax, s.width, height), s.powderVolume, s.density,
                                                     0, random());
   inserted_ = r.inserted;
@@ -47,7 +47,7 @@ void SpreadingSimulation::setupInitialConditions() {
   insertionHeight_ = r.hi.z();
   insertedDiameters_.reserve(particles().size());
   for (double radius : particles().radius) insertedDiameters_.push_back(2.0 * radius);
-  fallTime_ = std::sqrt(2.0 * insertionHeight_ / 9.81);
+  fallTime_ = std::sqrt(2.0 * insertionHeight_ / -gravity().z());
   addTool();
 }
 
@@ -113,7 +113,7 @@ void SpreadingSimulation::actionsAfterSolve() {
   JsonObject& j = summary();
   j.set("tool", toolName());
   j.set("surface_energy", s.surfaceEnergy);
-  j.set("bond_number", 9.0 * s.surfaceEnergy / (4.0 * s.density * s.d50 * s.d50 * 9.81));
+  j.set("bond_number", 9.0 * s.surfaceEnergy / (4.0 * s.density * s.d50 * s.d50 * -gravity().z()));
   j.set("particles_inserted", inserted_);
   j.set("mass_inserted", insertedMass_);
   j.set("volume_inserted", insertedVolume_);

@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "Analysis/LayerMetrics.h"
-#include "Analysis/LayerUniformity.h"
+#include "Analysis/Spreading/LayerMetrics.h"
+#include "Analysis/Spreading/LayerUniformity.h"
 #include "Drivers/Spreading/SpreadingParameters.h"
-#include "Kernel/ParticleSizeDistribution.h"
+#include "Boundaries/ParticleSizeDistribution.h"
 #include "Kernel/Simulation.h"
 
 namespace dpm {

@@ -1,7 +1,7 @@
 // The spreading experiment's state in restart files: its phase and when each began, and what
 // was inserted; a resumed run sets its tool in motion again from the recorded start.
 #include "Drivers/Spreading/SpreadingSimulation.h"
-#include "Kernel/RestartFile.h"
+#include "IO/RestartFile.h"
 
 namespace dpm {
 

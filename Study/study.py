@@ -1,0 +1,220 @@
+#!/usr/bin/python3
+"""Study: runs a parameter study (a full factorial of driver options, or a list or subset of it)
+locally with N worker processes or on a SLURM cluster as a job array, and collects the results.
+
+  Study STUDY.ini [--out DIR] [--jobs N]            run here (reruns skip finished cases)
+  Study --preset paper --dry-run                    print the case table of the paper's Table 2
+  Study STUDY.ini --scheduler slurm [--wait]        one array task per case
+  Study collect STUDY.ini | --out DIR               results.csv, results.h5 and figures/
+  Study --run-case I --cases DIR/study.json         run case I alone (what a worker or array task does)
+
+Exit codes: 0 done, 1 a case or the scheduler failed, 2 bad input (the message names the option).
+"""
+import argparse
+import fcntl
+import os
+import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import case_runner  # noqa: E402
+import study_file  # noqa: E402
+from drivers import DriverInfo, find_driver  # noqa: E402
+from study_file import StudyError  # noqa: E402
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise StudyError(message)
+
+
+def make_parser(collect):
+    p = Parser(prog="Study collect" if collect else "Study", description=__doc__,
+               epilog="The study file (INI):\n" + study_file.__doc__.split("\n", 2)[2],
+               formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("study", nargs="?", help="the study file (INI: [study], [fixed], [factors], [cases])")
+    p.add_argument("--preset", help="a study of Study/presets/ (paper: Table 2, 756 cases; demo: 36 "
+                   "cases of the tiny scene, both tools; tiny: 4 blade cases of it)")
+    p.add_argument("--out", help="study folder (default out/study/NAME); cases in OUT/cases/CASE/")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override or add a fixed option of every case (repeatable)")
+    p.add_argument("--select", action="append", default=[], metavar="'F=V[|V..] ..'",
+                   help="only cases matching all conditions of one --select (repeatable: or-ed)")
+    if collect:
+        return p
+    p.add_argument("--dry-run", action="store_true", help="print the case table and the count; run nothing")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="cases at once (local: worker processes, default 1; slurm: most array tasks running)")
+    p.add_argument("--scheduler", choices=["local", "slurm"], default="local")
+    p.add_argument("--wait", action="store_true", help="slurm: wait for the job array, then collect")
+    p.add_argument("--sbatch-option", action="append", default=[], metavar="OPT",
+                   help="extra sbatch option (e.g. --sbatch-option=--time=2:00:00); repeatable")
+    p.add_argument("--replace", action="store_true",
+                   help="rerun finished cases whose folder was run with other options (else: error)")
+    p.add_argument("--no-collect", action="store_true", help="do not collect after a local run")
+    p.add_argument("--run-case", type=int, metavar="INDEX", help="run case INDEX of --cases and exit")
+    p.add_argument("--cases", help="with --run-case: the frozen case table (default OUT/study.json)")
+    return p
+
+
+def expand(args):
+    """Study file -> the study.json dictionary (drivers resolved, arguments checked against --help)."""
+    if bool(args.study) == bool(args.preset):
+        raise StudyError("give a study file or --preset NAME (one of them)")
+    path = study_file.preset_path(args.preset) if args.preset else args.study
+    study = study_file.load(path, args.set, args.select)
+    out = os.path.abspath(args.out or os.path.join("out", "study", study.name))
+    infos, entries = {}, []
+    for case in study.cases:
+        if case.driver not in infos:
+            found = find_driver(case.driver, os.path.dirname(study.source))
+            if found is None:
+                raise StudyError(f"driver '{case.driver}' not found (looked in {os.path.join('build', 'Drivers')}"
+                                 "/*/ and on PATH); build it, or give a path")
+            infos[case.driver] = DriverInfo(found)
+        info = infos[case.driver]
+        entry = case.to_json()
+        entry.update(driver=info.path, restart=info.supports_restart,
+                     args=info.arguments(case.options, f"study {study.name}, case {case.name}"))
+        entries.append(entry)
+    return {"name": study.name, "source": study.source, "out": out, "factors": study.factors,
+            "fixed": study.fixed, "tools": study.tools, "sbatch_options": study.sbatch_options, "cases": entries}
+
+
+def print_table(study_json):
+    """The case table: index, folder state, driver and the factor levels; then the count."""
+    names = list(study_json["factors"])
+    rows = [["#", "state", "driver"] + names + ["folder"]]
+    for e in study_json["cases"]:
+        current, changed = case_state(study_json, e)
+        rows.append([str(e["index"]), current + ("*" if changed else ""), os.path.basename(e["driver"])]
+                    + [e["factors"].get(n, "") for n in names] + [e["name"]])
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    for r in rows:
+        print("  ".join(v.ljust(w) for v, w in zip(r, widths)).rstrip())
+    fixed = " ".join(f"{k}={v}" for k, v in study_json["fixed"].items())
+    print(f"{len(study_json['cases'])} cases of study {study_json['name']} in {study_json['out']}/cases"
+          + (f"; fixed: {fixed}" if fixed else ""))
+    if any(r[1].endswith("*") for r in rows[1:]):
+        print("(*: the folder was run with other options; --replace reruns it)")
+
+
+def case_state(study_json, entry):
+    return case_runner.state(case_runner.case_dir(study_json["out"], entry["name"]), entry["args"])
+
+
+def check_changed(study_json, replace):
+    changed = [e["name"] for e in study_json["cases"] if case_state(study_json, e) == ("finished", True)]
+    if changed and not replace:
+        raise StudyError(f"{len(changed)} finished case(s) in {study_json['out']} were run with other options "
+                         f"(first: {changed[0]}); use another --out, or --replace to rerun them")
+
+
+def lock_folder(out):
+    """One Study at a time writes a study folder (its study.json, its cases): returns the held lock."""
+    os.makedirs(out, exist_ok=True)
+    lock = open(os.path.join(out, "study.lock"), "w")
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        lock.close()
+        return None
+    return lock
+
+
+def run_case(args):
+    cases_file = args.cases or (os.path.join(args.out, "study.json") if args.out else None)
+    if not cases_file:
+        raise StudyError("option --run-case needs --cases FILE or --out DIR (with DIR/study.json)")
+    study_json = case_runner.read_json(cases_file)
+    if not isinstance(study_json, dict):
+        raise StudyError(f"option --cases: cannot read {cases_file}")
+    if not 0 <= args.run_case < len(study_json["cases"]):
+        raise StudyError(f"option --run-case: {args.run_case} is out of range; allowed: 0 <= run-case <= "
+                         f"{len(study_json['cases']) - 1}")
+    return case_runner.run(study_json["cases"][args.run_case], study_json["out"])
+
+
+def run(args):
+    if args.run_case is not None:
+        return run_case(args)
+    if args.jobs is not None and args.jobs < 1:
+        raise StudyError(f"option --jobs: {args.jobs} is out of range; allowed: jobs >= 1")
+    if args.wait and args.scheduler != "slurm":
+        raise StudyError("option --wait: only with --scheduler slurm")
+    study_json = expand(args)
+    if args.dry_run:
+        print_table(study_json)
+        return 0
+    lock = lock_folder(study_json["out"])
+    if lock is None:
+        print(f"Study: error: another Study is writing {study_json['out']}", file=sys.stderr)
+        return 1
+    import slurm_backend
+    job = slurm_backend.active_job(study_json["out"])
+    if job:
+        print(f"Study: error: SLURM job {job} of this study still runs (squeue -j {job}); wait for it or "
+              f"scancel it", file=sys.stderr)
+        return 1
+    check_changed(study_json, args.replace)
+    case_runner.write_json(os.path.join(study_json["out"], "study.json"), study_json)
+    return run_slurm(args, study_json) if args.scheduler == "slurm" else run_local(args, study_json)
+
+
+def run_local(args, study_json):
+    import collect
+    import local_pool
+    finished, failed, other = local_pool.run(study_json, study_json["out"], args.jobs or 1)
+    if not args.no_collect:
+        collect.collect(study_json)
+    return 0 if failed == 0 and other == 0 else 1
+
+
+def run_slurm(args, study_json):
+    """Submits the cases not finished as one job array; with --wait waits for it, then collects."""
+    import collect
+    import slurm_backend
+    todo = [e for e in study_json["cases"] if case_state(study_json, e) != ("finished", False)]
+    if not todo:
+        print("study: every case is finished; nothing to submit")
+    else:
+        try:
+            job = slurm_backend.submit(study_json, todo, args.jobs,
+                                       study_json["sbatch_options"] + args.sbatch_option)
+            if not args.wait:
+                print(f"study: `squeue -j {job}` shows it; then `Study collect --out {study_json['out']}`")
+                return 0
+            slurm_backend.wait(study_json, todo, job)
+        except slurm_backend.SlurmError as e:
+            print(f"Study: error: {e}", file=sys.stderr)
+            return 1
+    rows = collect.collect(study_json)
+    return 0 if all(r["status"] == "finished" for r in rows) else 1
+
+
+def main(argv):
+    try:
+        if argv[:1] == ["collect"]:
+            args = make_parser(collect=True).parse_args(argv[1:])
+            if args.study or args.preset:
+                study_json = expand(args)
+            elif args.out and os.path.isfile(os.path.join(args.out, "study.json")):
+                study_json = case_runner.read_json(os.path.join(args.out, "study.json"))
+            else:
+                raise StudyError("collect: give the study file (or --preset) or --out DIR of a study that ran")
+            import collect
+            collect.collect(study_json)
+            return 0
+        return run(make_parser(collect=False).parse_args(argv))
+    except StudyError as e:
+        print(f"Study: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        return 130
+    except BrokenPipeError:  # e.g. piped into head
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
