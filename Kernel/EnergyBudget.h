@@ -46,11 +46,12 @@ struct EnergyBudget {
   double dissipatedSliding() const { return dissipated - dissipatedNormal - dissipatedRolling; }
   double wallWork = 0.0;       // so far, by moving walls on the particles
   double removed = 0.0;        // mechanical energy carried off by deleted particles
+  double inserted = 0.0;       // mechanical energy brought by particles added during the run
 
   double mechanical() const { return translational + rotational + gravitational + elastic; }
   // Conserved quantity: mechanical energy plus what was dissipated or carried off, minus what the
-  // walls put in.
-  double balance() const { return mechanical() + dissipated + removed - wallWork; }
+  // walls and the inserted particles put in.
+  double balance() const { return mechanical() + dissipated + removed - wallWork - inserted; }
 };
 
 }  // namespace dpm

@@ -202,7 +202,23 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
   neighbours_.build(particles_, box_, range, newToOld, pool_.get());
   updateLargestRadius();
   dissipation_.resize(particles_.size());
+  knownParticles_ = particles_.size();
   structureChanged_ = false;
+}
+
+void Simulation::particlesAdded() {
+  const ParticleStore& p = particles_;
+  if (p.size() == knownParticles_) return;
+  if (p.size() < knownParticles_)
+    throw std::logic_error("particles were taken out of the store directly: use removeParticles()");
+  for (std::size_t i = knownParticles_; i < p.size(); ++i) {
+    resetForces(i);
+    energyInserted_ += 0.5 * p.mass[i] * p.velocity[i].squaredNorm() +
+                       0.5 * p.inertia(i) * p.angularVelocity[i].squaredNorm() - p.mass[i] * gravity_.dot(p.position[i]);
+  }
+  dissipation_.resize(p.size());
+  knownParticles_ = p.size();
+  structureChanged_ = true;
 }
 
 void Simulation::updateLargestRadius() {
@@ -283,6 +299,7 @@ void Simulation::kick(std::size_t i, double halfStep) {
 }
 
 void Simulation::step() {
+  particlesAdded();  // those a hook added (a no-op when there are none)
   const double dt = timeStep_;
   const std::size_t n = particles_.size();
   pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
@@ -317,6 +334,8 @@ void Simulation::step() {
     });
     if (any) removeParticles(boundary->collect(particles_));
   }
+  for (auto& boundary : insertionBoundaries_)
+    if (boundary->insert(particles_, box_, time_, random_) > 0) particlesAdded();
 }
 
 std::size_t Simulation::memoryBytes() const {
@@ -370,6 +389,7 @@ EnergyBudget Simulation::energy() const {
   }
   e.wallWork = wallWork_;
   e.removed = energyOfRemoved_;
+  e.inserted = energyInserted_;
   return e;
 }
 
@@ -401,9 +421,11 @@ void Simulation::writeEnergySample() {
   const EnergyBudget e = energy();
   output_->appendSeries("energy",
                         {"time", "translational", "rotational", "gravitational", "elastic", "dissipated", "wall_work",
-                         "removed", "balance", "dissipated_normal", "dissipated_sliding", "dissipated_rolling"},
+                         "removed", "balance", "dissipated_normal", "dissipated_sliding", "dissipated_rolling",
+                         "inserted"},
                         {time_, e.translational, e.rotational, e.gravitational, e.elastic, e.dissipated, e.wallWork,
-                         e.removed, e.balance(), e.dissipatedNormal, e.dissipatedSliding(), e.dissipatedRolling});
+                         e.removed, e.balance(), e.dissipatedNormal, e.dissipatedSliding(), e.dissipatedRolling,
+                         e.inserted});
 }
 
 void Simulation::progress(bool force) {
@@ -461,12 +483,12 @@ void Simulation::writeSummary(double wallSeconds, const std::string& stopReason)
   energyJson.set("gravitational", e.gravitational).set("elastic", e.elastic);
   energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork).set("removed", e.removed);
   energyJson.set("dissipated_normal", e.dissipatedNormal).set("dissipated_sliding", e.dissipatedSliding());
-  energyJson.set("dissipated_rolling", e.dissipatedRolling);
+  energyJson.set("dissipated_rolling", e.dissipatedRolling).set("inserted", e.inserted);
   j.set("energy", energyJson);
   // residual of the budget (walls' work - dissipated - change of kinetic, potential and elastic
-  // energy - what deleted particles carried off) over the work put in (the dissipated energy when
-  // no wall did work)
-  const double put = std::max(e.wallWork, e.dissipated);
+  // energy - what deleted particles carried off + what inserted ones brought) over the energy put
+  // in (the dissipated energy when no wall did work and nothing was inserted)
+  const double put = std::max(e.wallWork + std::abs(e.inserted), e.dissipated);
   j.set("energy_balance_error", put > 0.0 ? (e.balance() - balanceAtStart_) / put : 0.0);
   j.merge(summary_);
   writeFileAtomically(outputDirectory_ + "/summary.json", j.str() + "\n");

@@ -14,6 +14,7 @@
 
 #include "Base/PhysicalConstants.h"
 #include "Boundaries/DeletionBoundary.h"
+#include "Boundaries/InsertionBoundary.h"
 #include "Kernel/EnergyBudget.h"
 #include "IO/JsonWriter.h"
 #include "Kernel/NeighbourList.h"
@@ -70,12 +71,19 @@ class Simulation {
   const Vec3& gravity() const { return gravity_; }
   // Removes the particles in these slots (their dissipated energy is kept in the budget).
   void removeParticles(const std::vector<std::uint32_t>& slots);
-  // Call after adding particles during the run, so that the neighbour list takes them in.
-  void particlesAdded() { structureChanged_ = true; }
+  // Takes in particles a driver added to particles() during the run: their force becomes their
+  // weight, their energy is booked as inserted, and the next step rebuilds the neighbour list.
+  // The Kernel also calls it itself before each step, so forgetting it is harmless.
+  void particlesAdded();
   // Particles whose centres pass this plane are removed after every step (and counted there).
   DeletionBoundary& addDeletionBoundary(const Vec3& normal, const Vec3& point) {
     deletionBoundaries_.push_back(std::make_unique<DeletionBoundary>(normal, point));
     return *deletionBoundaries_.back();
+  }
+  // Inserts batches of particles during the run (after the step at which each batch is due).
+  InsertionBoundary& addInsertionBoundary(const ParticleSizeDistribution& psd, const InsertionSettings& settings) {
+    insertionBoundaries_.push_back(std::make_unique<InsertionBoundary>(psd, settings));
+    return *insertionBoundaries_.back();
   }
 
   // --- time ----------------------------------------------------------------------------------
@@ -169,6 +177,7 @@ class Simulation {
   std::vector<std::unique_ptr<Wall>> walls_;
   std::vector<WallContacts> wallContacts_;
   std::vector<std::unique_ptr<DeletionBoundary>> deletionBoundaries_;
+  std::vector<std::unique_ptr<InsertionBoundary>> insertionBoundaries_;
   NeighbourList neighbours_;
   Vec3 gravity_ = Vec3(0.0, 0.0, -standardGravity);
   bool sliding_ = false, rolling_ = false, adhesion_ = false;
@@ -203,6 +212,8 @@ class Simulation {
   double wallWork_ = 0.0;
   Dissipation dissipation_;  // per particle slot, accumulated over the run
   double energyOfRemoved_ = 0.0;  // mechanical energy the removed particles took with them
+  double energyInserted_ = 0.0;   // mechanical energy the particles added during the run brought
+  std::size_t knownParticles_ = 0;  // particles the Kernel has taken in (the rest were just added)
   double balanceAtStart_ = 0.0;   // EnergyBudget::balance() at t = 0
   bool radiiGiven_ = false;
   double radiiForTimeStep_[3] = {0.0, 0.0, 0.0};

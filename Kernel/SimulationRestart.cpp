@@ -41,7 +41,7 @@ void Simulation::writeRestart(const std::string& path) const {
   const double wallSeconds =
       wallSecondsBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
   for (double v : {time_, particleSteps_, timeStep_, maxOverlapRatio_, maxOverlapTime_, wallWork_, balanceAtStart_,
-                   dissipation_.removed[0], dissipation_.removed[1], dissipation_.removed[2], energyOfRemoved_, nextSnapshot_, nextEnergy_, nextRestart_,
+                   dissipation_.removed[0], dissipation_.removed[1], dissipation_.removed[2], energyOfRemoved_, energyInserted_, nextSnapshot_, nextEnergy_, nextRestart_,
                    lastSnapshotTime_, wallSeconds})
     w.put(v);
   w.put(std::uint64_t(steps_));
@@ -64,6 +64,8 @@ void Simulation::writeRestart(const std::string& path) const {
   }
   w.put(std::uint64_t(deletionBoundaries_.size()));
   for (const auto& b : deletionBoundaries_) b->writeState(w);
+  w.put(std::uint64_t(insertionBoundaries_.size()));
+  for (const auto& b : insertionBoundaries_) b->writeState(w);
   w.put(std::uint64_t(xdmfSnapshots_.size()));
   for (const XdmfSnapshot& s : xdmfSnapshots_) {
     w.put(s.group);
@@ -89,7 +91,7 @@ void Simulation::readRestart(RestartReader& r) {
   }
   double* scalars[] = {&time_, &particleSteps_, &timeStep_, &maxOverlapRatio_, &maxOverlapTime_, &wallWork_, &balanceAtStart_,
                        &dissipation_.removed[0], &dissipation_.removed[1], &dissipation_.removed[2],
-                       &energyOfRemoved_, &nextSnapshot_, &nextEnergy_, &nextRestart_,
+                       &energyOfRemoved_, &energyInserted_, &nextSnapshot_, &nextEnergy_, &nextRestart_,
                        &lastSnapshotTime_, &wallSecondsBefore_};
   const double timeStep = timeStep_;
   for (double* v : scalars) *v = r.getDouble();
@@ -104,6 +106,7 @@ void Simulation::readRestart(RestartReader& r) {
   std::istringstream rng(r.getString());
   rng >> random_;
   readParticles(r, particles_);
+  knownParticles_ = particles_.size();
   r.get(dissipation_.total);
   r.get(dissipation_.normal);
   r.get(dissipation_.rolling);
@@ -118,6 +121,9 @@ void Simulation::readRestart(RestartReader& r) {
   if (r.getUint() != deletionBoundaries_.size())
     throw std::runtime_error("restart file '" + r.path() + "': the scene has another number of boundaries");
   for (auto& b : deletionBoundaries_) b->readState(r);
+  if (r.getUint() != insertionBoundaries_.size())
+    throw std::runtime_error("restart file '" + r.path() + "': the scene has another number of insertion boundaries");
+  for (auto& b : insertionBoundaries_) b->readState(r);
   xdmfSnapshots_.resize(r.getUint());
   for (XdmfSnapshot& s : xdmfSnapshots_) {
     s.group = r.getString();

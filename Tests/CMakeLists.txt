@@ -87,3 +87,18 @@ add_test(NAME energy.DissipationByCause
 
 # The include layers (docs/architecture.md): no include from a lower layer to a higher one.
 add_test(NAME layers.NoUpwardInclude COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
+# Particles added during a run (an insertion boundary, a hook): budget, thread independence.
+dpm_add_unit_test(InsertionTests InsertionTests.cpp)
+
+# The pouring example (Drivers/Examples/PouringOntoPlate, docs/writing-a-driver.md) on a small
+# plate: its self-test, 1 and 2 threads alike, and killed mid-pour then resumed bit-identically.
+set(DPM_POURING_SCENE --width 0.3e-3 --powder-volume 0.008e-9 --pour-rate 2e-9 --pour-height 0.3e-3 --mu-s 0.5
+    --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03)
+dpm_add_selftest(PouringOntoPlateSmall PouringOntoPlate ${DPM_POURING_SCENE})
+add_test(NAME reproducible.PouringOntoPlate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:PouringOntoPlate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reproducible/PouringOntoPlate ${DPM_POURING_SCENE})
+add_test(NAME restart.PouringOntoPlateKilledAndResumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlate --width 0.3e-3 --powder-volume 0.02e-9
+                 --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03)

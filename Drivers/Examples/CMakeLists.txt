@@ -1,1 +1,2 @@
 dpm_add_driver(BouncingBall BouncingBall.cpp)
+dpm_add_driver(PouringOntoPlate PouringOntoPlate.cpp)
