@@ -1,5 +1,7 @@
 #include "IO/Hdf5Writer.h"
 
+#include <cmath>
+
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -7,6 +9,15 @@
 #include "Base/ParticleStore.h"
 
 namespace dpm {
+
+namespace {
+
+// A file whose close failed (a full disk) stays half-open inside the HDF5 library, and the
+// library's own clean-up at exit then crashes on it. Every file here is closed explicitly, so that
+// clean-up is not needed: it is switched off before the library's first use (static start-up).
+const bool noHdf5CleanupAtExit = (H5dont_atexit(), true);
+
+}  // namespace
 
 namespace {
 
@@ -240,6 +251,10 @@ std::vector<double> flatten(const std::vector<Vec3>& vectors) {
 }  // namespace
 
 void Hdf5Writer::setAttribute(const std::string& group, const std::string& name, double value) {
+  if (!std::isfinite(value)) {  // no NaN or inf in the file: the value is absent, and a flag says so
+    setAttribute(group, name + "_defined", false);
+    return;
+  }
   Handle location(openOrCreateGroup(group), H5Gclose);
   writeScalarAttribute(path_, location.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &value);
 }
@@ -247,6 +262,15 @@ void Hdf5Writer::setAttribute(const std::string& group, const std::string& name,
 void Hdf5Writer::setAttribute(const std::string& group, const std::string& name, long long value) {
   Handle location(openOrCreateGroup(group), H5Gclose);
   writeScalarAttribute(path_, location.get(), name, H5T_STD_I64LE, H5T_NATIVE_LLONG, &value);
+}
+
+void Hdf5Writer::setAttribute(const std::string& group, const std::string& name, bool value) {
+  Handle location(openOrCreateGroup(group), H5Gclose);
+  Handle type(H5Tenum_create(H5T_NATIVE_SCHAR), H5Tclose);
+  const signed char no = 0, yes = 1, flag = value ? yes : no;
+  if (type.get() < 0 || H5Tenum_insert(type.get(), "FALSE", &no) < 0 || H5Tenum_insert(type.get(), "TRUE", &yes) < 0)
+    throwHdf5(path_, "cannot create the boolean type for attribute '" + name + "'");
+  writeScalarAttribute(path_, location.get(), name, type.get(), type.get(), &flag);
 }
 
 void Hdf5Writer::setAttribute(const std::string& group, const std::string& name, const std::string& value) {
@@ -354,6 +378,10 @@ void Hdf5Writer::writeArray(const std::string& path, const std::vector<double>& 
   if (expected != values.size())
     throw std::runtime_error("Hdf5Writer '" + path_ + "': '" + datasetPath + "' has " +
                              std::to_string(values.size()) + " values, its shape needs " + std::to_string(expected));
+  for (const double v : values)
+    if (!std::isfinite(v))
+      throw std::logic_error("Hdf5Writer '" + path_ + "': '" + datasetPath +
+                             "' holds a non-finite value (write it as absent, with a count or a flag)");
 
   Handle parent(openOrCreateGroup(joinPath(parts, parts.size() - 1)), H5Gclose);
   const char* leaf = parts.back().c_str();

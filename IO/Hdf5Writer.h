@@ -31,6 +31,8 @@ class Hdf5Writer {
   // existing attribute of that name is replaced. Strings are variable-length UTF-8.
   void setAttribute(const std::string& group, const std::string& name, double value);
   void setAttribute(const std::string& group, const std::string& name, long long value);
+  // A boolean as the usual HDF5 enum (8-bit, FALSE = 0, TRUE = 1), which h5py reads as numpy.bool_.
+  void setAttribute(const std::string& group, const std::string& name, bool value);
   void setAttribute(const std::string& group, const std::string& name, const std::string& value);
   void setAttribute(const std::string& group, const std::string& name, const char* value) {
     setAttribute(group, name, std::string(value));

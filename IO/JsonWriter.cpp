@@ -194,4 +194,23 @@ std::vector<std::pair<std::string, std::string>> JsonObject::entries() const {
   return out;
 }
 
+std::vector<std::pair<std::string, JsonObject::Scalar>> JsonObject::scalars() const {
+  std::vector<std::pair<std::string, Scalar>> out;
+  for (const auto& [key, value] : members_) {
+    switch (value.kind) {
+      case Value::Kind::Double: out.emplace_back(key, value.number); break;
+      case Value::Kind::Signed: out.emplace_back(key, value.signedInteger); break;
+      case Value::Kind::Unsigned: out.emplace_back(key, value.unsignedInteger); break;
+      case Value::Kind::Bool: out.emplace_back(key, value.flag); break;
+      case Value::Kind::String: out.emplace_back(key, value.text); break;
+      default: {
+        std::string text;
+        writeValue(text, value, 0, 0);
+        out.emplace_back(key, text);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace dpm

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <variant>
 #include <vector>
 
 namespace dpm {
@@ -32,6 +33,11 @@ class JsonObject {
   JsonObject& merge(const JsonObject& other);
   // Each member as (key, text): strings as they are, everything else as its JSON text.
   std::vector<std::pair<std::string, std::string>> entries() const;
+  // Each member with its type, for formats that keep types but not JSON's nesting (HDF5
+  // attributes): numbers as double or integer, booleans as bool, strings as they are; arrays and
+  // objects as their JSON text.
+  using Scalar = std::variant<double, long long, unsigned long long, bool, std::string>;
+  std::vector<std::pair<std::string, Scalar>> scalars() const;
   std::size_t size() const { return members_.size(); }
   bool empty() const { return members_.empty(); }
 

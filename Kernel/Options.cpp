@@ -1,6 +1,9 @@
 #include "Kernel/Options.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -21,13 +24,15 @@ std::string withUnit(const std::string& help, const std::string& unit) {
 }  // namespace
 
 bool Range::contains(double v) const {
-  if (!(v == v)) return false;
+  if (!std::isfinite(v)) return false;  // no option takes NaN or an infinity, bounded or not
   const bool aboveLo = loOpen ? v > lo : v >= lo;
   const bool belowHi = hiOpen ? v < hi : v <= hi;
   return aboveLo && belowHi;
 }
 
 std::string Range::describe(const std::string& name) const {
+  if (lo == -std::numeric_limits<double>::infinity() && hi == std::numeric_limits<double>::infinity())
+    return name + " any finite number";
   std::string s;
   if (lo > -std::numeric_limits<double>::infinity()) s += number(lo) + (loOpen ? " < " : " <= ");
   s += name;
@@ -97,13 +102,47 @@ void Options::addSwitch(const std::string& name, bool& target, const std::string
   writers_.push_back([name, &target](JsonObject& j) { j.set(name, target); });
 }
 
+namespace {
+// The text of a driver config file, ready for Boost's parser: a UTF-8 byte-order mark dropped, and
+// comments removed as the study files' reader does (a line starting with '#' or ';', or either
+// after white space).
+std::string configText(const std::string& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw OptionError("option --config: cannot read '" + file + "': not a file");
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream raw;
+  raw << in.rdbuf();
+  if (!in) throw OptionError("option --config: cannot read '" + file + "'");
+  std::string text = raw.str();
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
+  if (text.find('\0') != std::string::npos)
+    throw OptionError("option --config: '" + file + "' is not a text file");
+  std::istringstream lines(text);
+  std::string line, out;
+  while (std::getline(lines, line)) {
+    for (std::size_t k = 0; k < line.size(); ++k)
+      if ((line[k] == '#' || line[k] == ';') && (k == 0 || std::isspace(static_cast<unsigned char>(line[k - 1])))) {
+        line.erase(k);
+        break;
+      }
+    out += line + "\n";
+  }
+  return out;
+}
+}  // namespace
+
 bool Options::parse(int argc, const char* const* argv) {
   try {
-    po::store(po::parse_command_line(argc, argv, description_), map_);
+    const po::parsed_options parsed = po::command_line_parser(argc, argv).options(description_).run();
+    for (const auto& o : parsed.options)
+      if (o.position_key >= 0 || o.string_key.empty())
+        throw OptionError("unexpected argument '" + (o.original_tokens.empty() ? std::string() : o.original_tokens[0]) +
+                          "': every option takes the form --name value (a switch takes no value; see --help)");
+    po::store(parsed, map_);
     if (map_.count("config")) {
       const std::string file = map_["config"].as<std::string>();
-      std::ifstream in(file);
-      if (!in) throw OptionError("option --config: cannot read '" + file + "'");
+      std::istringstream in(configText(file));
       try {
         po::store(po::parse_config_file(in, description_), map_);
       } catch (const po::error& e) {

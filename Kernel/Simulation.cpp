@@ -1,5 +1,12 @@
 #include "Kernel/Simulation.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -20,7 +27,9 @@ Simulation::Simulation(std::string driverName)
     : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_),
       pairScratch_(std::make_unique<PairPassScratch>()) {}
 
-Simulation::~Simulation() = default;
+Simulation::~Simulation() {
+  if (outputLock_ >= 0) ::close(outputLock_);  // releases the folder (the kernel does so at exit too)
+}
 
 void Simulation::addKernelOptions(Options& o) {
   o.add("out", outputDirectory_, "output folder (created if missing)");
@@ -38,6 +47,9 @@ void Simulation::addKernelOptions(Options& o) {
   o.add("seed", seed_, "seed of the random number generator", Range::atLeast(0.0));
   o.add("threads", threads_, "number of threads (results are identical for any number)", Range::between(1, 256));
   o.addSwitch("force", force_, "run even if the time step exceeds the stability limit");
+  o.addSwitch("overwrite", overwrite_, "replace the earlier run in --out (its files are removed first)");
+  o.addSwitch("check", checkOnly_, "check the options (everything they decide, the scene's set-up included) and "
+              "exit without running or writing anything: 0 valid, 2 refused");
   o.add("max-overlap-ratio", maxOverlapLimit_, "-", "stop the run when an overlap exceeds this fraction of the "
         "smaller diameter of its pair", Range::above(0.0));
   o.add("restart-interval", restartInterval_, "s", "time between restart files (run.restart, with run.h5 at the "
@@ -58,18 +70,37 @@ bool Simulation::configure(int argc, const char* const* argv) {
 }
 
 int Simulation::run(int argc, const char* const* argv) {
+  const auto started = std::chrono::steady_clock::now();
+  // The last line on stderr (not with --quiet), once the run has opened its output: where its files are.
+  auto whereFiles = [&](const char* how) {
+    if (quiet_ || !output_) return;
+    std::string files;
+    for (const char* name : {"summary.json", "run.h5", "run.xdmf", "run.restart", "run.h5.part"}) {
+      std::error_code ec;
+      if (std::filesystem::exists(outputDirectory_ + "/" + name, ec)) files += (files.empty() ? "" : ", ") + std::string(name);
+    }
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.1f",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    std::cerr << driverName_ << ": " << how << " in " << seconds << " s; " << (files.empty() ? "no " : "")
+              << (std::string(how) == "finished" ? "" : "partial ") << "files in " << outputDirectory_
+              << (files.empty() ? "" : " (" + files + ")") << "\n";
+  };
   try {
     if (!configure(argc, argv)) return 0;
     solve();
+    whereFiles("finished");
     return 0;
   } catch (const OptionError& e) {
     std::cerr << driverName_ << ": error: " << e.what() << "\n";
     return 2;
   } catch (const RunStopped& e) {
     std::cerr << driverName_ << ": run stopped: " << e.what() << "\n";
+    whereFiles("stopped");
     return 3;
   } catch (const std::exception& e) {
     std::cerr << driverName_ << ": run failed: " << e.what() << "\n";
+    whereFiles("failed");
     return 1;
   }
 }
@@ -103,9 +134,25 @@ void Simulation::resolveTimeStep() {
     }
   const bool direct = timeStepOption_ > 0.0;
   timeStep_ = direct ? timeStepOption_ : timeStepRatio_ * shortest;
+  // a step that is 0, subnormal, infinite or NaN (extreme stiffness, radius, density or collision
+  // time) would loop at t = 0 or end after no step at all
+  if (!(std::isfinite(timeStep_) && timeStep_ >= std::numeric_limits<double>::min() && std::isfinite(stable))) {
+    std::ostringstream msg;
+    msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step comes out as "
+        << timeStep_ << " s (shortest collision time " << shortest << " s, stability limit " << stable
+        << " s); the species' stiffness, density or collision time, or the particle radii, are out of any "
+           "usable range";
+    throw OptionError(msg.str());
+  }
+  if (timeMax_ / timeStep_ > 1e12) {
+    std::ostringstream msg;
+    msg << "option --time-max: " << timeMax_ << " s takes " << timeMax_ / timeStep_ << " steps of " << timeStep_
+        << " s; allowed: at most 1e12 steps";
+    throw OptionError(msg.str());
+  }
   summary_.set("collision_time_shortest", shortest);
   summary_.set("time_step_stability_limit", stable);
-  if (timeStep_ > stable && !force_) {
+  if (!(timeStep_ <= stable) && !force_) {
     std::ostringstream msg;
     msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step " << timeStep_
         << " s exceeds the stability limit " << stable << " s of the smallest particles (ratio "
@@ -119,22 +166,71 @@ void Simulation::prepareOutput() {
   const std::string live = outputDirectory_ + "/run.h5.part";
   namespace fs = std::filesystem;
   std::error_code ec;
+  const bool created = !fs::exists(outputDirectory_, ec);
   fs::create_directories(outputDirectory_, ec);
   if (ec) throw OptionError("option --out: cannot create folder '" + outputDirectory_ + "': " + ec.message());
   try {
-    if (restartFile_.empty()) {
-      output_ = std::make_unique<Hdf5Writer>(live);
-    } else {  // go on from the run.h5 written with the restart file
-      copyFileAtomically(outputDirectory_ + "/run.h5", live);
-      output_ = std::make_unique<Hdf5Writer>(live, time_);
+    claimOutputDirectory();
+    try {
+      if (restartFile_.empty()) {
+        output_ = std::make_unique<Hdf5Writer>(live);
+      } else {  // go on from the run.h5 written with the restart file
+        copyFileAtomically(outputDirectory_ + "/run.h5", live);
+        output_ = std::make_unique<Hdf5Writer>(live, time_);
+      }
+    } catch (const std::exception& e) {
+      throw OptionError("option --out: cannot write into '" + outputDirectory_ + "': " + e.what());
     }
-  } catch (const std::exception& e) {
-    throw OptionError("option --out: cannot write into '" + outputDirectory_ + "': " + e.what());
+  } catch (const OptionError&) {
+    if (created) fs::remove_all(outputDirectory_, ec);  // a refused run leaves no folder of its own behind
+    throw;
   }
   output_->setAttribute("/", "driver", driverName_);
   output_->setAttribute("/", "status", "running");
   const JsonObject values = options_ ? options_->values() : JsonObject();
-  for (const auto& [key, text] : values.entries()) output_->setAttribute("/parameters", key, text);
+  // the options with their types: numbers as double or 64-bit integer, switches as booleans, text as text
+  for (const auto& member : values.scalars())
+    std::visit([&](const auto& value) { output_->setAttribute("/parameters", member.first, value); },
+               member.second);
+}
+
+void Simulation::claimOutputDirectory() {
+  // One run owns a folder: a lock held for the life of the process (released by the kernel however
+  // the process ends), taken before any file is opened for writing.
+  namespace fs = std::filesystem;
+  const std::string lockPath = outputDirectory_ + "/run.lock";
+  outputLock_ = ::open(lockPath.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (outputLock_ < 0)
+    throw OptionError("option --out: cannot write into '" + outputDirectory_ + "': " + std::strerror(errno));
+  if (::flock(outputLock_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(outputLock_);
+    outputLock_ = -1;
+    throw OptionError("option --out: '" + outputDirectory_ +
+                      "' is in use by another run (it holds run.lock); choose another folder or wait for it");
+  }
+  // An earlier run's files: replaced only when asked (--overwrite), kept when resuming it (--restart,
+  // whose restart file must be that folder's own).
+  std::vector<std::string> earlier;
+  for (const char* name : runFiles)
+    if (fs::exists(outputDirectory_ + "/" + name)) earlier.push_back(name);
+  std::error_code ec;
+  if (!restartFile_.empty()) {
+    if (!fs::equivalent(fs::path(restartFile_).parent_path().empty() ? "." : fs::path(restartFile_).parent_path(),
+                        outputDirectory_, ec))
+      throw OptionError("option --restart: '" + restartFile_ + "' is not in --out '" + outputDirectory_ +
+                        "'; a run resumes in its own folder (give --out the restart file's folder)");
+    fs::remove(outputDirectory_ + "/summary.json", ec);  // the run is unfinished again until it ends
+    return;
+  }
+  if (earlier.empty()) return;
+  if (!overwrite_) {
+    std::string list;
+    for (const auto& name : earlier) list += (list.empty() ? "" : ", ") + name;
+    throw OptionError("option --out: '" + outputDirectory_ + "' holds an earlier run (" + list +
+                      "); give --overwrite to replace it, or --restart " + outputDirectory_ +
+                      "/run.restart to resume it, or another folder");
+  }
+  for (const auto& name : earlier) fs::remove(outputDirectory_ + "/" + name, ec);
 }
 
 void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
@@ -195,9 +291,7 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
   if (adhesion_) {
     double rmax = 0.0;
     for (double r : particles_.radius) rmax = std::max(rmax, r);
-    for (std::size_t a = 0; a < species_.size(); ++a)
-      for (std::size_t b = 0; b < species_.size(); ++b)
-        range = std::max(range, ReversibleAdhesion::range(species_.pair(a, b), 0.5 * rmax));
+    range = adhesionRange(rmax);
   }
   neighbours_.build(particles_, box_, range, newToOld, pool_.get());
   updateLargestRadius();
@@ -219,6 +313,31 @@ void Simulation::particlesAdded() {
   dissipation_.resize(p.size());
   knownParticles_ = p.size();
   structureChanged_ = true;
+}
+
+double Simulation::adhesionRange(double largestRadius) const {
+  double range = 0.0;
+  if (adhesion_)
+    for (std::size_t a = 0; a < species_.size(); ++a)
+      for (std::size_t b = 0; b < species_.size(); ++b)
+        range = std::max(range, ReversibleAdhesion::range(species_.pair(a, b), 0.5 * largestRadius));
+  return range;
+}
+
+void Simulation::checkPeriodicLengths() const {
+  // the neighbour search needs two cells of 2 R_max + adhesion range + skin across a periodic box;
+  // decided by the options alone, so refused before any output
+  double rmax = radiiForTimeStep_[2];
+  for (double r : particles_.radius) rmax = std::max(rmax, r);
+  const double cutoff = 2.0 * rmax + adhesionRange(rmax) + neighbours_.skin();
+  for (int a = 0; a < 3; ++a)
+    if (box_.periodic(a) && !(box_.length(a) >= 2.0 * cutoff)) {
+      std::ostringstream msg;
+      msg << "option --skin-ratio: the periodic length along " << "xyz"[a] << " (" << box_.length(a)
+          << " m, the driver's width) must be at least twice the neighbour cutoff 2 R_max + adhesion range + skin = "
+          << cutoff << " m; allowed: a smaller --skin-ratio or surface energy, or a wider box";
+      throw OptionError(msg.str());
+    }
 }
 
 void Simulation::updateLargestRadius() {
@@ -272,7 +391,9 @@ void Simulation::computeForces(bool inStep) {
         << (tally.maxOverlapAtWall ? "wall " + walls_[tally.maxOverlapJ]->name()
                                    : "particle " + std::to_string(particles_.id[tally.maxOverlapJ]))
         << " by " << tally.maxOverlapRatio << " of the smaller diameter, past --max-overlap-ratio "
-        << maxOverlapLimit_ << " (contacts too soft for this load, or the time step too large)";
+        << maxOverlapLimit_
+        << (steps_ == 0 ? " in the initial state (the driver placed them overlapping)"
+                        : " (contacts too soft for this load, or the time step too large)");
     throw RunStopped(msg.str());
   }
   if (tally.maxOverlapRatio > maxOverlapRatio_) {
@@ -412,7 +533,8 @@ void Simulation::checkFinite() const {
     if (!what) continue;
     std::ostringstream msg;
     msg << "at t = " << time_ << " s (step " << steps_ << ") particle " << p.id[i] << " has a non-finite " << what
-        << " (the time step may be too large for the contact stiffness, see --time-step-ratio)";
+        << (steps_ == 0 ? " in the initial state (set by the driver)"
+                        : " (the time step may be too large for the contact stiffness, see --time-step-ratio)");
     throw RunStopped(msg.str());
   }
 }
@@ -435,11 +557,17 @@ void Simulation::progress(bool force) {
   lastProgress_ = now;
   const double elapsed = std::chrono::duration<double>(now - wallStart_).count();
   const double rate = elapsed > 0 ? double(steps_ - loopStartSteps_) / elapsed : 0.0;
-  const double left = rate > 0 ? std::max(0.0, std::min(expectedEndTime(), timeMax_) - time_) / timeStep_ / rate : 0.0;
-  std::cerr << driverName_ << " [" << phase() << "] t = " << std::setprecision(4) << time_ << " s of "
-            << std::min(expectedEndTime(), timeMax_) << " s, " << particles_.size() << " particles, "
-            << std::setprecision(3) << rate << " steps/s (" << (elapsed > 0 ? (particleSteps_ - loopStartParticleSteps_) / elapsed : 0.0)
-            << " particle-steps/s), about " << left << " s left\n";
+  const double particleRate = elapsed > 0 ? (particleSteps_ - loopStartParticleSteps_) / elapsed : 0.0;
+  // the driver's expected end (all its phases), never before now; the steps left at the rate of the
+  // particles there are now (a bed that loses particles to the deletion plane speeds up, one that
+  // gains them slows down)
+  const double end = std::max(time_, std::min(expectedEndTime(), timeMax_));
+  const double stepsLeft = (end - time_) / timeStep_;
+  const double stepRateNow = particles_.empty() ? rate : particleRate / double(particles_.size());
+  const double left = stepRateNow > 0 ? stepsLeft / stepRateNow : 0.0;
+  std::cerr << driverName_ << " [" << phase() << "] t = " << std::setprecision(4) << time_ << " s of " << end
+            << " s, " << particles_.size() << " particles, " << std::setprecision(3) << rate << " steps/s ("
+            << particleRate << " particle-steps/s), about " << left << " s left\n";
 }
 
 void Simulation::reportPairs(JsonObject& j) const {
@@ -503,10 +631,13 @@ void Simulation::solve() {
   resolveTimeStep();
   neighbours_.configure(sliding_, rolling_);
   neighbours_.setSkin(skinRatio_ * 2.0 * radiiForTimeStep_[0]);
+  checkPeriodicLengths();
+  if (checkOnly_) {
+    if (!quiet_) std::cout << driverName_ << ": the options are valid\n";
+    return;
+  }
   if (energyInterval_ <= 0.0) energyInterval_ = timeMax_ / 200.0;
   if (!pool_) pool_ = std::make_unique<ThreadPool>(threads_);
-  if (restartFile_.empty()) start();
-  else resume();
   runLoop();
 }
 
@@ -531,6 +662,10 @@ void Simulation::runLoop() {
   loopStartParticleSteps_ = particleSteps_;
   std::string stopReason;
   try {
+    // a guard may stop the run in its first force computation too: the same path writes the
+    // summary and the HDF5 status for a stop at any step
+    if (restartFile_.empty()) start();
+    else resume();
     while (time_ < timeMax_ - 0.5 * timeStep_ && continueSolve()) {
       actionsBeforeTimeStep();
       step();

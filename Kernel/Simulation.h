@@ -43,6 +43,10 @@ class RunStopped : public std::runtime_error {
 
 class Simulation {
  public:
+  // The files of a run in its --out folder (--overwrite removes them; run.lock stays).
+  static constexpr const char* runFiles[] = {"summary.json", "run.h5",       "run.h5.part",  "run.xdmf",
+                                             "run.restart",  "phi_bar.png",  "top_view.png", "side_view.png",
+                                             "retained_psd.png"};
   explicit Simulation(std::string driverName);
   virtual ~Simulation();
   Simulation(const Simulation&) = delete;
@@ -152,12 +156,15 @@ class Simulation {
   void finishOutput(const std::string& status);
   void resolveTimeStep();
   void prepareOutput();
+  void claimOutputDirectory();
   void rebuildNeighbours(const std::vector<std::uint32_t>* newToOld = nullptr);
   void reorder(const std::vector<std::uint32_t>& newToOld);  // keeps these slots, in this order
   std::vector<std::uint32_t> spatialOrder(double cellSize) const;
   static constexpr std::size_t sortEveryBuilds = 10;
   static constexpr std::size_t sortMinimumParticles = 1000;  // smaller scenes fit in cache anyway
   void updateLargestRadius();
+  double adhesionRange(double largestRadius) const;  // the largest of any pair (0 without adhesion)
+  void checkPeriodicLengths() const;
   void resetForces(std::size_t i);  // gravity only, no torque
   // Gravity, pairs and walls. Inside the time step the old forces were reset in the drift and the
   // crossing pairs' shares are added in the kick that follows (one sweep over memory less each).
@@ -196,6 +203,9 @@ class Simulation {
   long long seed_ = 1;
   int threads_ = 1;
   bool force_ = false;
+  bool overwrite_ = false;
+  bool checkOnly_ = false;  // --check
+  int outputLock_ = -1;  // descriptor of --out/run.lock, locked while this run owns the folder
   std::string restartFile_;
   double restartInterval_ = 0.0;
   double maxOverlapLimit_ = 0.2;

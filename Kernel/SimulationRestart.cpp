@@ -19,7 +19,7 @@ namespace {
 // Options that may change between a run and its resumption: they do not change the physics.
 const std::set<std::string> resumableOptions = {"out",      "threads",          "quiet",           "restart",
                                                 "restart-interval", "time-max",  "force",           "config",
-                                                "snapshot-interval", "energy-interval", "max-overlap-ratio"};
+                                                "snapshot-interval", "energy-interval", "max-overlap-ratio", "overwrite", "check"};
 }  // namespace
 
 void Simulation::checkpoint() {

@@ -52,9 +52,10 @@ add_test(NAME restart.RollerSpreadingKilledAndResumed
 dpm_add_unit_test(MasterCurveFitTests MasterCurveFitTests.cpp)
 target_link_libraries(MasterCurveFitTests PRIVATE dpm_analysis)
 dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
-# Analysis: FitMasterCurve end to end, and Analysis/plot.py on a tiny blade run (about 20 s).
+# Analysis: FitMasterCurve end to end, and Analysis/plot.py on a tiny blade run and on a short
+# BouncingBall run (not a spreading run) (about 40 s).
 add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_master_curve_test.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/fit_master_curve)
-add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
+add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> $<TARGET_FILE:BouncingBall> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
 
 # The Study tool (Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
 # killed case resumed or rerun, collection); the tiny study run locally with one case killed by
@@ -102,3 +103,19 @@ add_test(NAME restart.PouringOntoPlateKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
                  ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlate --width 0.3e-3 --powder-volume 0.02e-9
                  --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03)
+# A guard's stop at step 0 (summary and HDF5 status), degenerate time steps refused before output.
+dpm_add_unit_test(StopTests StopTests.cpp)
+# No NaN or inf in any output file (an empty layer, an empty size class).
+add_test(NAME output.NoNonFiniteValues COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/no_nonfinite_output.py
+         $<TARGET_FILE:BladeSpreading> ${CMAKE_CURRENT_BINARY_DIR}/output/nonfinite)
+# One run per output folder: earlier runs refused unless --overwrite or --restart, a live run's
+# folder refused to a second run (Tests/output_folder_test.py).
+add_test(NAME output.FolderOwnership COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_folder_test.py
+         ${PROJECT_BINARY_DIR}/Drivers ${CMAKE_CURRENT_BINARY_DIR}/output/folders)
+# A full disk (a small tmpfs; needs root, else skipped): exit 1 with a message, the checkpoint readable.
+add_test(NAME output.DiskFull COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_test.py
+         $<TARGET_FILE:BladeSpreading> ${CMAKE_CURRENT_BINARY_DIR}/output/diskfull)
+set_tests_properties(output.DiskFull PROPERTIES SKIP_RETURN_CODE 77)
+# Seeded fuzzing of every driver's command line and config files: each malformed input exits 2.
+add_test(NAME badinput.Fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_options.py ${PROJECT_BINARY_DIR}/Drivers
+         ${CMAKE_CURRENT_BINARY_DIR}/badinput/fuzz)

@@ -36,7 +36,8 @@ class Scene : public Simulation {
   // variable DPM_KEEP_TEST_OUTPUT is set.
   void run(const std::string& name, double timeMax, const std::vector<std::string>& extra = {}) {
     const std::string folder = "dpm-tests/" + std::to_string(::getpid());
-    std::vector<std::string> args{"test", "--out", folder + "/" + name, "--quiet", "--time-max", number(timeMax)};
+    std::vector<std::string> args{"test", "--out", folder + "/" + name, "--quiet", "--overwrite", "--time-max",
+                                  number(timeMax)};
     args.insert(args.end(), extra.begin(), extra.end());
     std::vector<const char*> argv;
     for (const auto& a : args) argv.push_back(a.c_str());

@@ -53,8 +53,9 @@ Result runWith(int threads) {
   FallingBed bed;
   const std::string out = "dpm-tests/threads" + std::to_string(threads);
   const std::string t = std::to_string(threads);
-  const char* argv[] = {"FallingBed", "--out", out.c_str(), "--quiet", "--time-max", "2e-3", "--threads", t.c_str()};
-  EXPECT_TRUE(bed.configure(8, argv));
+  const char* argv[] = {"FallingBed", "--out", out.c_str(), "--quiet", "--overwrite", "--time-max", "2e-3", "--threads",
+                        t.c_str()};
+  EXPECT_TRUE(bed.configure(9, argv));
   bed.solve();
   const NeighbourList& nl = bed.neighbourList();
   return {bed.particles().position, bed.particles().velocity, bed.particles().angularVelocity, bed.energy(),

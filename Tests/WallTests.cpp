@@ -185,8 +185,8 @@ class WallScene : public Simulation {
 
   void runFor(const std::string& name, double timeMax) {
     const std::string out = "dpm-tests/walls-" + name, tmax = std::to_string(timeMax);
-    const char* argv[] = {"WallScene", "--out", out.c_str(), "--quiet", "--time-max", tmax.c_str()};
-    ASSERT_TRUE(configure(6, argv));
+    const char* argv[] = {"WallScene", "--out", out.c_str(), "--quiet", "--overwrite", "--time-max", tmax.c_str()};
+    ASSERT_TRUE(configure(7, argv));
     solve();
   }
 

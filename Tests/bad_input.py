@@ -3,6 +3,7 @@
 where there is one) in its message, and leave no output folder behind.
 
 usage: bad_input.py BIN_DIR OUT_DIR"""
+import json
 import os
 import shutil
 import struct
@@ -50,6 +51,40 @@ def main():
     with open(unknown, "w") as f:
         f.write("mu-s = 0.2\nspeed-of-light = 3e8\n")
     expect_refusal(blade, out, ["--config", unknown], "--config", "speed-of-light")
+    # values inside their ranges that cannot work together: refused before any output
+    expect_refusal(blade, out, ["--width", "0.161e-3"], "--skin-ratio", "periodic length along y")
+    expect_refusal(blade, out, ["--insertion-packing", "1e-9"], "--insertion-packing", "allowed: at most")
+    expect_refusal(blade, out, ["--powder-volume", "1"], "--powder-volume", "allowed: at most")
+    expect_refusal(blade, out, ["--heap-x-max", "0.30001e-3"], "--heap-x-min, --heap-x-max", "largest diameter")
+    # a time step that comes out 0, subnormal or infinite; values that are not finite
+    impact = os.path.join(bin_dir, "SelfTests/ParticleWallImpact")
+    expect_refusal(impact, out, ["--kn", "1e300"], "--time-step-ratio", "comes out as")
+    expect_refusal(impact, out, ["--density", "1e308", "--radius", "1e5"], "--time-step-ratio", "comes out as")
+    expect_refusal(impact, out, ["--collision-time", "1e-300", "--restitution", "0.5"], "--time-step-ratio")
+    expect_refusal(impact, out, ["--spin", "inf"], "--spin", "any finite number")
+    expect_refusal(impact, out, ["--speed", "nan"], "--speed", "0 < speed")
+    expect_refusal(blade, out, ["--tool-speed", "inf"], "--tool-speed")
+    # stray tokens on the command line are refused, not dropped
+    expect_refusal(blade, out, ["--mu-s", "0.2", "0.3"], "unexpected argument '0.3'", "--name value")
+    expect_refusal(blade, out, ["spread"], "unexpected argument 'spread'")
+    expect_refusal(blade, out, ["--", "--mu-s", "5"], "unexpected argument")
+    expect_refusal(blade, out, ["--force", "1"], "unexpected argument '1'", "a switch takes no value")
+    expect_refusal(blade, out, ["--config", out_dir], "--config", "cannot read", "not a file")
+    binary_config = os.path.join(out_dir, "binary.ini")
+    with open(binary_config, "wb") as f:
+        f.write(b"mu-s = 0.2\n\x00\x01\x02")
+    expect_refusal(blade, out, ["--config", binary_config], "--config", "not a text file")
+    # a config file with a UTF-8 byte-order mark and ';' or '#' comments, as the study files allow
+    commented = os.path.join(out_dir, "commented.ini")
+    with open(commented, "wb") as f:
+        f.write("\ufeff; the impact of test 1\n# speed in m/s\nspeed = 0.05 ; slower\nmu-s = 0.2 # friction\n".encode())
+    shutil.rmtree(out, ignore_errors=True)
+    done = subprocess.run([impact, "--quiet", "--out", out, "--config", commented], capture_output=True, text=True)
+    assert done.returncode == 0, f"commented config: exit {done.returncode}: {done.stderr}"
+    parameters = json.load(open(os.path.join(out, "summary.json")))["parameters"]
+    assert parameters["speed"] == 0.05 and parameters["mu-s"] == 0.2, parameters
+    shutil.rmtree(out)
+    print("ok  config file with a byte-order mark and ; and # comments: read")
     expect_refusal(blade, "/proc/no-such-folder/run", TINY + ["--time-max", "1e-4"], "--out", "cannot create")
 
     # restart files: from another driver, another format version, a damaged one

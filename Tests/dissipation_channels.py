@@ -8,11 +8,13 @@ usage: dissipation_channels.py BIN_DIR OUT_DIR"""
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
 
 def run(binary, out, args):
+    shutil.rmtree(out, ignore_errors=True)
     subprocess.run([binary, "--quiet", "--out", out] + args, check=True, capture_output=True)
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)["energy"]

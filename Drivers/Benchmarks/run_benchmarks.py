@@ -15,7 +15,7 @@ def run(binary, out, args, repeat):
     rates, last = [], None
     for k in range(repeat):
         folder = os.path.join(out, f"run{k}")
-        subprocess.run([binary, "--quiet", "--out", folder] + args, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([binary, "--quiet", "--overwrite", "--out", folder] + args, check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(folder, "summary.json")) as f:
             last = json.load(f)
         rates.append(last["particle_steps_per_second"])

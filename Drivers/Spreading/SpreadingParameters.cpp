@@ -1,8 +1,22 @@
 #include "Drivers/Spreading/SpreadingParameters.h"
 
+#include <cmath>
 #include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "Boundaries/ParticleSizeDistribution.h"
 
 namespace dpm {
+
+namespace {
+std::string text(double v) {
+  std::ostringstream s;
+  s.precision(3);
+  s << v;
+  return s.str();
+}
+}  // namespace
 
 void SpreadingParameters::addOptions(Options& o) {
   o.add("preset", preset, "scene: small (default, minutes) or paper (the full scene of the paper; options given "
@@ -66,6 +80,28 @@ void SpreadingParameters::finalise(const Options& o) {
   if (!(heapXMax < length)) throw OptionError("option --heap-x-max: must be below --length");
   if (!(layerXMin < layerXMax && layerXMax <= length))
     throw OptionError("options --layer-x-min, --layer-x-max: need layer-x-min < layer-x-max <= length");
+  if (!(heapXMax - heapXMin >= dMax))
+    throw OptionError("options --heap-x-min, --heap-x-max: the heap box must be at least one largest diameter "
+                      "(--d-max, " + text(dMax) + " m) long");
+  // what the options ask of memory, before anything is allocated: the particle count (about 600
+  // bytes each) and the insertion box's overlap grid (cells of the largest diameter)
+  double meanVolume = 0.0;
+  try {
+    meanVolume = ParticleSizeDistribution(d10, d50, d90, dMin, dMax).meanVolume();
+  } catch (const std::invalid_argument& e) {
+    throw OptionError(std::string("options --d-min, --d10, --d50, --d90, --d-max: ") + e.what());
+  }
+  const double particles = powderVolume / meanVolume;
+  if (!(particles <= maxParticles))
+    throw OptionError("option --powder-volume: " + text(powderVolume) + " m^3 makes about " +
+                      text(particles) + " particles; allowed: at most " + text(maxParticles));
+  const double boxHeight = powderVolume / ((heapXMax - heapXMin) * width * insertionPacking);
+  const double cells = std::ceil((heapXMax - heapXMin) / dMax) * std::ceil(width / dMax) * std::ceil(boxHeight / dMax);
+  if (!(cells <= maxParticles))
+    throw OptionError("option --insertion-packing: " + text(insertionPacking) +
+                      " makes the insertion box " + text(boxHeight) + " m tall (" + text(cells) +
+                      " cells of the largest diameter); allowed: at most " + text(maxParticles) +
+                      " cells (raise --insertion-packing or lengthen the heap box)");
   if (!(width >= 2.0 * (dMax + 0.1 * dMin)))
     throw OptionError("option --width: the periodic width must be at least twice the largest diameter plus the "
                       "neighbour skin, i.e. > " + std::to_string(2.0 * (dMax + 0.1 * dMin)) + " m");

@@ -28,6 +28,7 @@ struct SpreadingParameters {
   // phases: settle until slow, spread, relax until static (each with a time cap)
   double settleSpeed = 5e-3, settleTimeMax = 0.05, staticSpeed = 2e-3, relaxTimeMax = 0.02;
 
+  static constexpr double maxParticles = 1e8;  // about 60 GB
   void addOptions(Options& o);
   // Applies the preset to every option the user did not set; checks the options against each other.
   void finalise(const Options& o);

@@ -65,13 +65,18 @@ void SpreadingSimulation::actionsAfterTimeStep() {
   if (steps() % checkEvery != 0) return;
   const double t = time();
   switch (phase_) {
-    case Phase::Settle:
-      if ((t >= fallTime_ && rmsSpeed() < scene_.settleSpeed) || t >= scene_.settleTimeMax) {
+    case Phase::Settle: {
+      const bool fallen = t >= fallTime_;
+      const double v = fallen ? rmsSpeed() : 0.0;
+      if (fallen) noteSpeed(t, v);
+      if ((fallen && v < scene_.settleSpeed) || t >= scene_.settleTimeMax) {
         spreadStart_ = t;
         startTool(t);
         phase_ = Phase::Spread;
+        first_ = anchor_ = middle_ = latest_ = SpeedSample();
       }
       break;
+    }
     case Phase::Spread:
       if (t >= spreadStart_ + toolTravel() / scene_.toolSpeed) {
         spreadEnd_ = t;
@@ -79,12 +84,15 @@ void SpreadingSimulation::actionsAfterTimeStep() {
         phase_ = Phase::Relax;
       }
       break;
-    case Phase::Relax:
-      if (rmsSpeed() < scene_.staticSpeed || t >= spreadEnd_ + scene_.relaxTimeMax) {
+    case Phase::Relax: {
+      const double v = rmsSpeed();
+      noteSpeed(t, v);
+      if (v < scene_.staticSpeed || t >= spreadEnd_ + scene_.relaxTimeMax) {
         relaxEnd_ = t;
         phase_ = Phase::Done;
       }
       break;
+    }
     case Phase::Done:
       break;
   }
@@ -99,10 +107,41 @@ std::string SpreadingSimulation::phase() const {
   }
 }
 
+void SpreadingSimulation::noteSpeed(double t, double v) {
+  // anchor_ lies between a quarter and a half of the way from the first sample to the latest: the
+  // estimate follows the decay as it is now, not as it was when the phase began
+  if (first_.t < 0.0) first_ = anchor_ = middle_ = {t, v};
+  if (0.5 * (first_.t + t) >= middle_.t) {
+    anchor_ = middle_;
+    middle_ = {t, v};
+  }
+  latest_ = {t, v};
+}
+
+double SpreadingSimulation::decayEnd(double target, double cap) const {
+  const SpeedSample &a = anchor_, &b = latest_;
+  if (a.t < 0.0) return cap;
+  if (b.v < target) return b.t;
+  if (!(b.t > a.t && b.v < a.v && b.v > 0.0)) return cap;
+  const double decayTime = (b.t - a.t) / std::log(a.v / b.v);
+  return std::min(cap, b.t + decayTime * std::log(b.v / target));
+}
+
 double SpreadingSimulation::expectedEndTime() const {
-  const double travel = toolTravel() / scene_.toolSpeed;
-  const double start = spreadStart_ >= 0.0 ? spreadStart_ : std::max(time(), fallTime_);
-  return start + travel + 0.1 * scene_.relaxTimeMax;
+  // each phase's end: settle when the rms speed has decayed (not before the heap has fallen, at
+  // most its cap), spread after the tool's travel, relax when the speed has decayed (at most its
+  // cap, which is also the estimate until the relax phase begins)
+  const SpreadingParameters& s = scene_;
+  const double travel = toolTravel() / s.toolSpeed;
+  switch (phase_) {
+    case Phase::Settle: {
+      const double settled = anchor_.t < 0.0 ? std::max(time(), fallTime_) : decayEnd(s.settleSpeed, s.settleTimeMax);
+      return std::max(time(), std::min(settled, s.settleTimeMax)) + travel + s.relaxTimeMax;
+    }
+    case Phase::Spread: return spreadStart_ + travel + s.relaxTimeMax;
+    case Phase::Relax: return std::max(time(), decayEnd(s.staticSpeed, spreadEnd_ + s.relaxTimeMax));
+    default: return time();
+  }
 }
 
 void SpreadingSimulation::actionsAfterSolve() {
@@ -140,14 +179,27 @@ void SpreadingSimulation::actionsAfterSolve() {
       h5->writeArray("/layer/" + name, v, {hsize_t(v.size())});
     };
     write("size_class_edges", m.classEdges);
-    write("retained_fraction_by_class", m.retainedFractionByClass);
-    write("layer_fraction_by_class", m.layerFractionByClass);
+    // a class with no inserted particle has no fraction: 0 here, inserted_by_class = 0 says so
+    auto defined = [](std::vector<double> v) {
+      for (double& f : v) f = std::isfinite(f) ? f : 0.0;
+      return v;
+    };
+    write("retained_fraction_by_class", defined(m.retainedFractionByClass));
+    write("layer_fraction_by_class", defined(m.layerFractionByClass));
     write("inserted_by_class", {m.insertedByClass.begin(), m.insertedByClass.end()});
     write("retained_by_class", {m.retainedByClass.begin(), m.retainedByClass.end()});
     write("deleted_diameters", deletion_->diameters());
     h5->setAttribute("/layer", "mass_fraction", m.massFraction);
     h5->setAttribute("/layer", "layer_x_min", s.layerXMin);
     h5->setAttribute("/layer", "layer_x_max", s.layerXMax);
+    // The tool at the end of the run and its motion (at rest before start_time and after
+    // stop_time, along +x at speed between them; -1: it never started), for figures.
+    h5->setAttribute("/tool", "name", toolName());
+    h5->setAttribute("/tool", "time", time());
+    h5->setAttribute("/tool", "speed", s.toolSpeed);
+    h5->setAttribute("/tool", "start_time", spreadStart_);
+    h5->setAttribute("/tool", "stop_time", spreadStart_ >= 0.0 ? spreadStart_ + toolTravel() / s.toolSpeed : -1.0);
+    writeTool(*h5, "/tool");
   }
   std::printf("%s: MF = %.2f %% (layer x in [%.3g, %.3g] m, z < %.3g m), %zu inserted, %zu retained, %zu deleted\n",
               driverName().c_str(), 100.0 * m.massFraction, s.layerXMin, s.layerXMax, s.gap, inserted_,

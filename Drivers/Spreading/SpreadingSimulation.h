@@ -29,6 +29,8 @@ class SpreadingSimulation : public Simulation {
   // Distance the tool travels: it stops once it has swept the bed up to the deletion plane.
   virtual double toolTravel() const = 0;
   virtual std::string toolName() const = 0;
+  // The tool's shape and where it is now, as attributes of `group` in run.h5 (for figures).
+  virtual void writeTool(Hdf5Writer& /*h5*/, const std::string& /*group*/) const {}
 
   void addOptions(Options& o) override;
   void setupInitialConditions() override;
@@ -45,6 +47,16 @@ class SpreadingSimulation : public Simulation {
 
  private:
   double rmsSpeed() const;
+  // The rms speed seen at the phase checks of a phase that waits for it to decay (settle, relax),
+  // for the progress line only: not part of the state, so a resumed run starts it afresh.
+  void noteSpeed(double t, double v);
+  // When that speed, decaying exponentially as over the latest stretch, falls below `target`;
+  // `cap` without a decay seen yet.
+  double decayEnd(double target, double cap) const;
+  struct SpeedSample {
+    double t = -1.0, v = 0.0;
+  };
+  SpeedSample first_, anchor_, middle_, latest_;
 
   std::unique_ptr<ParticleSizeDistribution> psd_;
   Phase phase_ = Phase::Settle;
