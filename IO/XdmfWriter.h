@@ -1,5 +1,5 @@
 #pragma once
-// An XDMF 3 file beside run.h5, so that ParaView (File > Open, "Xdmf3 Reader") shows the particle
+// An XDMF 3 file beside run.h5, so that ParaView (File > Open, "XDMF Reader") shows the particle
 // snapshots over time as points and analysis maps as images. It holds only XML; the data stay in
 // the HDF5 file, referenced as "<h5FileName>:<dataset path>" (relative to the XDMF file's folder).
 #include <cstddef>

@@ -2,6 +2,7 @@ add_library(dpm_kernel STATIC
   NeighbourList.cpp
   Options.cpp
   Simulation.cpp
+  SimulationOutput.cpp
   SimulationRestart.cpp
   ThreadPool.cpp
   WallContacts.cpp)

@@ -144,7 +144,12 @@ bool Options::parse(int argc, const char* const* argv) {
       const std::string file = map_["config"].as<std::string>();
       std::istringstream in(configText(file));
       try {
-        po::store(po::parse_config_file(in, description_), map_);
+        const po::parsed_options fromFile = po::parse_config_file(in, description_);
+        for (const auto& o : fromFile.options)
+          if (o.string_key == "config")
+            throw OptionError("option --config: '" + file + "' names another config file (config = ...); "
+                              "give one file only");
+        po::store(fromFile, map_);
       } catch (const po::error& e) {
         throw OptionError("option --config: '" + file + "' is malformed: " + e.what());
       }

@@ -53,7 +53,7 @@ class Simulation {
   Simulation& operator=(const Simulation&) = delete;
 
   // Parses the options, runs, writes the output; returns the process exit code
-  // (0 done, 1 run failed, 2 bad input). Errors are reported on stderr.
+  // (0 done, 1 run failed, 2 bad input, 3 stopped by a guard). Errors are reported on stderr.
   int run(int argc, const char* const* argv);
   // The two halves of run(), for tests: configure() returns false after --help.
   bool configure(int argc, const char* const* argv);

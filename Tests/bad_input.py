@@ -74,6 +74,10 @@ def main():
     with open(binary_config, "wb") as f:
         f.write(b"mu-s = 0.2\n\x00\x01\x02")
     expect_refusal(blade, out, ["--config", binary_config], "--config", "not a text file")
+    nested = os.path.join(out_dir, "nested.ini")
+    with open(nested, "w") as f:
+        f.write("config = other.ini\nmu-s = 0.2\n")
+    expect_refusal(blade, out, ["--config", nested], "--config", "names another config file")
     # a config file with a UTF-8 byte-order mark and ';' or '#' comments, as the study files allow
     commented = os.path.join(out_dir, "commented.ini")
     with open(commented, "wb") as f:

@@ -11,7 +11,7 @@ namespace dpm {
 
 void CgSettings::addOptions(Options& o) {
   o.add("cg-width", width, "m", "coarse-graining kernel width w (Gaussian standard deviation)", Range::above(0.0));
-  o.add("cg-cutoff", cutoff, "", "coarse-graining cut-off c: the kernel is zero beyond c*w", Range::above(0.0));
+  o.add("cg-cutoff", cutoff, "-", "coarse-graining cut-off c: the kernel is zero beyond c*w", Range::above(0.0));
   o.add("cg-grid", grid, "points per side of the grid of phi_bar over the layer (grid x grid)",
         Range::between(1, 10000));
   o.add("cg-bins", bins, "histogram bins of phi_bar on [0, 1]", Range::between(1, 100000));

@@ -1,4 +1,4 @@
-// The paper's heap (a settled 17169-particle heap read from a run's HDF5 file) with the blade
+// The paper's heap (a settled heap of the paper preset, 17268 particles, read from a run's HDF5 file) with the blade
 // moving through it, timed over --steps steps. Options switch effects off (--mu-s 0, --mu-r 0,
 // --bond-number 0) and choose --threads; summary.json gets particle_steps_per_second.
 //   make the heap once: build/Drivers/Spreading/BladeSpreading --preset paper --settle-speed 1e-12

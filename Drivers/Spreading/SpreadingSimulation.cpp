@@ -168,7 +168,7 @@ void SpreadingSimulation::actionsAfterSolve() {
   j.set("phases_completed", phase_ == Phase::Done);  // false: stopped by --time-max first
   m.write(j);
   // Layer uniformity (section 2.5.2): phi_bar over z in [0, gap] on the layer region, and its cv.
-  // The CG settings' defaults (the paper's w = 40 um, c = 3, 100 x 100) until they become options.
+  // The CG settings come from the --cg-* options (defaults: the paper's w = 40 um, c = 3, 100 x 100).
   const CgSettings& cg = cg_;
   const LayerUniformity u = LayerUniformity::measure(particles(), periodicBox(), layer, cg);
   u.write(j);
