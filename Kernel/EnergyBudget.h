@@ -47,11 +47,12 @@ struct EnergyBudget {
   double wallWork = 0.0;       // so far, by moving walls on the particles
   double removed = 0.0;        // mechanical energy carried off by deleted particles
   double inserted = 0.0;       // mechanical energy brought by particles added during the run
+  double externalWork = 0.0;   // so far, by the driver's external forces (addExternalForces)
 
   double mechanical() const { return translational + rotational + gravitational + elastic; }
   // Conserved quantity: mechanical energy plus what was dissipated or carried off, minus what the
-  // walls and the inserted particles put in.
-  double balance() const { return mechanical() + dissipated + removed - wallWork - inserted; }
+  // walls, the inserted particles and the external forces put in.
+  double balance() const { return mechanical() + dissipated + removed - wallWork - inserted - externalWork; }
 };
 
 }  // namespace dpm

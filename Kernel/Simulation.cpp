@@ -162,6 +162,24 @@ void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
   for (std::size_t k = 0; k < newToOld.size(); ++k) oldToNew[newToOld[k]] = std::uint32_t(k);
   dissipation_.resize(particles_.size());  // particles added since the last rebuild have none yet
   dissipation_.keep(newToOld);
+  if (!externalForce_.empty()) {  // the external forces of this step and the work they did so far
+    externalForce_.resize(particles_.size(), Vec3::Zero());
+    externalWork_.resize(particles_.size(), 0.0);
+    std::vector<Vec3> force(newToOld.size());
+    std::vector<double> work(newToOld.size());
+    double kept = 0.0;
+    for (std::size_t k = 0; k < newToOld.size(); ++k) {
+      force[k] = externalForce_[newToOld[k]];
+      work[k] = externalWork_[newToOld[k]];
+    }
+    std::vector<bool> stays(externalWork_.size(), false);
+    for (std::uint32_t k : newToOld) stays[k] = true;
+    for (std::size_t i = 0; i < externalWork_.size(); ++i)
+      if (!stays[i]) kept += externalWork_[i];
+    externalWorkOfRemoved_ += kept;
+    externalForce_.swap(force);
+    externalWork_.swap(work);
+  }
   particles_.permute(newToOld);
   for (auto& wc : wallContacts_) wc.remap(oldToNew);
 }
@@ -235,6 +253,10 @@ void Simulation::particlesAdded() {
                        0.5 * p.inertia(i) * p.angularVelocity[i].squaredNorm() - p.mass[i] * gravity_.dot(p.position[i]);
   }
   dissipation_.resize(p.size());
+  if (!externalForce_.empty()) {
+    externalForce_.resize(p.size(), Vec3::Zero());
+    externalWork_.resize(p.size(), 0.0);
+  }
   knownParticles_ = p.size();
   structureChanged_ = true;
 }
@@ -284,6 +306,7 @@ void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
 }
 
 void Simulation::resetForces(std::size_t i) {
+  if (!externalForce_.empty()) externalForce_[i].setZero();
   particles_.force[i] = particles_.mass[i] * gravity_;
   particles_.nonConservativeForce[i].setZero();
   particles_.dampingForce[i].setZero();
@@ -291,11 +314,21 @@ void Simulation::resetForces(std::size_t i) {
   particles_.rollingTorque[i].setZero();
 }
 
-void Simulation::computeForces(bool inStep) {
-  if (!inStep)
-    pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {
-      for (std::size_t i = first; i < last; ++i) resetForces(i);
+void Simulation::initialForces() {
+  pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i) resetForces(i);
+  });
+  computeContactForces();
+  addExternalForces();
+  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
+    pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+      for (std::size_t i = first; i < last; ++i)
+        addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);
     });
+  });
+}
+
+void Simulation::computeContactForces() {
   ForceTally tally;  // this step's largest overlap
   withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
     using Law = decltype(law);
@@ -303,10 +336,6 @@ void Simulation::computeForces(bool inStep) {
     for (std::size_t w = 0; w < walls_.size(); ++w)
       addWallForces<Law>(particles_, *walls_[w], std::uint32_t(w), wallContacts_[w], species_, timeStep_,
                          largestRadius_, dissipation_, tally, *pool_);
-    if (!inStep)
-      pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-        for (std::size_t i = first; i < last; ++i) addCrossingShares<Law>(particles_, neighbours_, *pairScratch_, i);
-      });
   });
   if (tally.maxOverlapRatio > maxOverlapLimit_) {
     std::ostringstream msg;
@@ -341,13 +370,21 @@ void Simulation::kick(std::size_t i, double halfStep) {
   dissipation_.total[i] -= 0.5 * halfStep * (p.nonConservativeForce[i].dot(vSum) + p.torque[i].dot(wSum));
   dissipation_.normal[i] -= 0.5 * halfStep * p.dampingForce[i].dot(vSum);
   dissipation_.rolling[i] -= 0.5 * halfStep * p.rollingTorque[i].dot(wSum);
+  if (!externalForce_.empty()) externalWork_[i] += 0.5 * halfStep * externalForce_[i].dot(vSum);
 }
 
-void Simulation::step() {
-  particlesAdded();  // those a hook added (a no-op when there are none)
+void Simulation::addExternalForce(std::size_t i, const Vec3& f) {
+  if (externalForce_.empty()) {  // the first external force of the run: the arrays exist from now on
+    externalForce_.assign(particles_.size(), Vec3::Zero());
+    externalWork_.assign(particles_.size(), 0.0);
+  }
+  particles_.force[i] += f;
+  externalForce_[i] += f;
+}
+
+void Simulation::firstHalfKickAndDrift() {
   const double dt = timeStep_;
-  const std::size_t n = particles_.size();
-  pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
+  pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
     for (std::size_t i = first; i < last; ++i) {
       kick(i, 0.5 * dt);
       particles_.position[i] += dt * particles_.velocity[i];
@@ -356,20 +393,31 @@ void Simulation::step() {
   });
   time_ += dt;
   for (auto& w : walls_) w->moveTo(time_);
+}
+
+void Simulation::secondHalfKick() {
+  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
+    pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+      for (std::size_t i = first; i < last; ++i) {
+        addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
+        kick(i, 0.5 * timeStep_);
+      }
+    });
+  });
+}
+
+void Simulation::step() {
+  particlesAdded();  // those a hook added (a no-op when there are none)
+  const std::size_t n = particles_.size();
+  firstHalfKickAndDrift();
   std::atomic<bool> moved{structureChanged_};
   pool_->parallelFor(n, 4096, [&](std::size_t first, std::size_t last, int) {
     if (!moved.load(std::memory_order_relaxed) && neighbours_.needsRebuild(particles_, first, last)) moved = true;
   });
   if (moved) rebuildNeighbours();
-  computeForces(true);
-  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-    pool_->parallelFor(n, 1024, [&](std::size_t first, std::size_t last, int) {
-      for (std::size_t i = first; i < last; ++i) {
-        addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
-        kick(i, 0.5 * dt);
-      }
-    });
-  });
+  computeContactForces();
+  addExternalForces();
+  secondHalfKick();
   ++steps_;
   particleSteps_ += double(n);
   for (auto& boundary : deletionBoundaries_) {
@@ -387,7 +435,7 @@ std::size_t Simulation::memoryBytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = particles_.memoryBytes() + neighbours_.memoryBytes() + bytes(dissipation_.total) + bytes(dissipation_.normal) +
                       bytes(dissipation_.rolling);
-  total += bytes(pairScratch_->shares);
+  total += bytes(pairScratch_->shares) + bytes(externalForce_) + bytes(externalWork_);
   for (const WallContacts& wc : wallContacts_) {
     total += bytes(wc.particle) + bytes(wc.sliding) + bytes(wc.rolling);
     for (const WallContacts::Chunk& c : wc.chunks)
@@ -435,6 +483,8 @@ EnergyBudget Simulation::energy() const {
   e.wallWork = wallWork_;
   e.removed = energyOfRemoved_;
   e.inserted = energyInserted_;
+  e.externalWork = externalWorkOfRemoved_;
+  for (double w : externalWork_) e.externalWork += w;
   return e;
 }
 
@@ -477,7 +527,7 @@ void Simulation::start() {
   prepareOutput();
   for (auto& w : walls_) w->moveTo(time_);
   rebuildNeighbours();
-  computeForces();
+  initialForces();
   checkFinite();
   balanceAtStart_ = energy().balance();
   writeSnapshot();

@@ -75,6 +75,9 @@ class Simulation {
   const Vec3& gravity() const { return gravity_; }
   // Removes the particles in these slots (their dissipated energy is kept in the budget).
   void removeParticles(const std::vector<std::uint32_t>& slots);
+  // Adds f to particle i's force for this step (inside addExternalForces only); its work is booked
+  // as external_work in the energy budget. Arrays for it exist only once a driver uses it.
+  void addExternalForce(std::size_t i, const Vec3& f);
   // Takes in particles a driver added to particles() during the run: their force becomes their
   // weight, their energy is booked as inserted, and the next step rebuilds the neighbour list.
   // The Kernel also calls it itself before each step, so forgetting it is harmless.
@@ -134,6 +137,10 @@ class Simulation {
   virtual void setupInitialConditions() {}
   virtual void actionsBeforeTimeStep() {}
   virtual void actionsAfterTimeStep() {}
+  // The driver's own forces (drag, a field), once per step after the contact forces and before
+  // the second half-kick: call addExternalForce(i, f) for each. Read velocities and positions
+  // here, not forces (the contacts' are not complete yet).
+  virtual void addExternalForces() {}
   virtual bool continueSolve() { return true; }
   virtual void actionsAfterSolve() {}
   // The driver's own state for restart files (phase, times, counters); read back in the same order.
@@ -166,9 +173,14 @@ class Simulation {
   double adhesionRange(double largestRadius) const;  // the largest of any pair (0 without adhesion)
   void checkPeriodicLengths() const;
   void resetForces(std::size_t i);  // gravity only, no torque
-  // Gravity, pairs and walls. Inside the time step the old forces were reset in the drift and the
-  // crossing pairs' shares are added in the kick that follows (one sweep over memory less each).
-  void computeForces(bool inStep = false);
+  // One step of velocity Verlet, in its named phases: the first half-kick with the old forces and
+  // the drift (resetting the forces in the same sweep); the contact forces (pairs, walls); the
+  // driver's external forces; the second half-kick, which adds the pairs' shares that cross into
+  // a later block first (one sweep over memory less each).
+  void firstHalfKickAndDrift();
+  void computeContactForces();
+  void secondHalfKick();
+  void initialForces();  // the same forces at the start, before the first step
   void step();
   void kick(std::size_t i, double halfStep);
   void writeSnapshot();
@@ -223,6 +235,9 @@ class Simulation {
   Dissipation dissipation_;  // per particle slot, accumulated over the run
   double energyOfRemoved_ = 0.0;  // mechanical energy the removed particles took with them
   double energyInserted_ = 0.0;   // mechanical energy the particles added during the run brought
+  std::vector<Vec3> externalForce_;   // this step's external force per slot (empty: none used)
+  std::vector<double> externalWork_;  // the work it did so far, per slot
+  double externalWorkOfRemoved_ = 0.0;
   std::size_t knownParticles_ = 0;  // particles the Kernel has taken in (the rest were just added)
   double balanceAtStart_ = 0.0;   // EnergyBudget::balance() at t = 0
   bool radiiGiven_ = false;

@@ -107,10 +107,10 @@ void Simulation::writeEnergySample() {
   output_->appendSeries("energy",
                         {"time", "translational", "rotational", "gravitational", "elastic", "dissipated", "wall_work",
                          "removed", "balance", "dissipated_normal", "dissipated_sliding", "dissipated_rolling",
-                         "inserted"},
+                         "inserted", "external_work"},
                         {time_, e.translational, e.rotational, e.gravitational, e.elastic, e.dissipated, e.wallWork,
                          e.removed, e.balance(), e.dissipatedNormal, e.dissipatedSliding(), e.dissipatedRolling,
-                         e.inserted});
+                         e.inserted, e.externalWork});
 }
 
 void Simulation::progress(bool force) {
@@ -175,11 +175,12 @@ void Simulation::writeSummary(double wallSeconds, const std::string& stopReason)
   energyJson.set("dissipated", e.dissipated).set("wall_work", e.wallWork).set("removed", e.removed);
   energyJson.set("dissipated_normal", e.dissipatedNormal).set("dissipated_sliding", e.dissipatedSliding());
   energyJson.set("dissipated_rolling", e.dissipatedRolling).set("inserted", e.inserted);
+  energyJson.set("external_work", e.externalWork);
   j.set("energy", energyJson);
   // residual of the budget (walls' work - dissipated - change of kinetic, potential and elastic
   // energy - what deleted particles carried off + what inserted ones brought) over the energy put
   // in (the dissipated energy when no wall did work and nothing was inserted)
-  const double put = std::max(e.wallWork + std::abs(e.inserted), e.dissipated);
+  const double put = std::max(e.wallWork + std::abs(e.inserted) + std::abs(e.externalWork), e.dissipated);
   j.set("energy_balance_error", put > 0.0 ? (e.balance() - balanceAtStart_) / put : 0.0);
   j.merge(summary_);
   writeFileAtomically(outputDirectory_ + "/summary.json", j.str() + "\n");

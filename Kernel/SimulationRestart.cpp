@@ -41,7 +41,7 @@ void Simulation::writeRestart(const std::string& path) const {
   const double wallSeconds =
       wallSecondsBefore_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
   for (double v : {time_, particleSteps_, timeStep_, maxOverlapRatio_, maxOverlapTime_, wallWork_, balanceAtStart_,
-                   dissipation_.removed[0], dissipation_.removed[1], dissipation_.removed[2], energyOfRemoved_, energyInserted_, nextSnapshot_, nextEnergy_, nextRestart_,
+                   dissipation_.removed[0], dissipation_.removed[1], dissipation_.removed[2], energyOfRemoved_, energyInserted_, externalWorkOfRemoved_, nextSnapshot_, nextEnergy_, nextRestart_,
                    lastSnapshotTime_, wallSeconds})
     w.put(v);
   w.put(std::uint64_t(steps_));
@@ -55,6 +55,8 @@ void Simulation::writeRestart(const std::string& path) const {
   w.put(dissipation_.total);
   w.put(dissipation_.normal);
   w.put(dissipation_.rolling);
+  w.put(externalForce_);
+  w.put(externalWork_);
   neighbours_.writeState(w);
   w.put(std::uint64_t(wallContacts_.size()));
   for (const WallContacts& wc : wallContacts_) {
@@ -91,7 +93,7 @@ void Simulation::readRestart(RestartReader& r) {
   }
   double* scalars[] = {&time_, &particleSteps_, &timeStep_, &maxOverlapRatio_, &maxOverlapTime_, &wallWork_, &balanceAtStart_,
                        &dissipation_.removed[0], &dissipation_.removed[1], &dissipation_.removed[2],
-                       &energyOfRemoved_, &energyInserted_, &nextSnapshot_, &nextEnergy_, &nextRestart_,
+                       &energyOfRemoved_, &energyInserted_, &externalWorkOfRemoved_, &nextSnapshot_, &nextEnergy_, &nextRestart_,
                        &lastSnapshotTime_, &wallSecondsBefore_};
   const double timeStep = timeStep_;
   for (double* v : scalars) *v = r.getDouble();
@@ -110,6 +112,8 @@ void Simulation::readRestart(RestartReader& r) {
   r.get(dissipation_.total);
   r.get(dissipation_.normal);
   r.get(dissipation_.rolling);
+  r.get(externalForce_);
+  r.get(externalWork_);
   neighbours_.readState(r);
   if (r.getUint() != wallContacts_.size())
     throw std::runtime_error("restart file '" + r.path() + "': the scene has another number of walls");

@@ -119,3 +119,5 @@ set_tests_properties(output.DiskFull PROPERTIES SKIP_RETURN_CODE 77)
 # Seeded fuzzing of every driver's command line and config files: each malformed input exits 2.
 add_test(NAME badinput.Fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_options.py ${PROJECT_BINARY_DIR}/Drivers
          ${CMAKE_CURRENT_BINARY_DIR}/badinput/fuzz)
+# The force hook (addExternalForces): drag to the terminal velocity, the budget's external work.
+dpm_add_unit_test(ExternalForceTests ExternalForceTests.cpp)

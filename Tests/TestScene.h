@@ -28,7 +28,7 @@ inline std::string number(double x) {
 class Scene : public Simulation {
  public:
   Scene() : Simulation("KernelTest") {}
-  std::function<void(Scene&)> setup, before, after;
+  std::function<void(Scene&)> setup, before, after, external;
   std::function<bool(Scene&)> proceed;
 
   // Runs until timeMax (or until proceed() says stop) with the Kernel options in `extra`. The
@@ -58,6 +58,9 @@ class Scene : public Simulation {
     if (after) after(*this);
   }
   bool continueSolve() override { return proceed ? proceed(*this) : true; }
+  void addExternalForces() override {
+    if (external) external(*this);
+  }
 };
 
 constexpr double density = 4430.0;
