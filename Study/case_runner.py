@@ -40,7 +40,7 @@ def write_json(path, value):
 def state(folder, args=None):
     """(state, changed): changed when the folder was run with other driver arguments than args."""
     record = read_json(os.path.join(folder, "case.json"))
-    if record is None:
+    if not isinstance(record, dict):  # none, or not one Study wrote: the case starts afresh
         return "pending", False
     changed = args is not None and record.get("args") != args
     if os.path.exists(os.path.join(folder, "failure.txt")):
@@ -67,9 +67,26 @@ def last_lines(path, n=15):
         return []
 
 
-def die_with_parent():
-    """The driver gets SIGKILL when its worker dies, so that no orphan writes into the folder later."""
-    ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+def die_with(parent):
+    """A preexec_fn for a child of process `parent` (a worker of the Study, a driver of its worker):
+    the child gets SIGKILL when its parent dies, however the parent dies (SIGKILL included), so that no
+    orphan goes on writing into a case folder that a rerun works in. Linux: prctl(PR_SET_PDEATHSIG);
+    if the parent died before that took effect (the child now has another parent), the child ends at
+    once. Elsewhere a no-op (a worker watches its parent instead: wait_for)."""
+    def preexec():
+        try:
+            prctl = ctypes.CDLL(None, use_errno=True).prctl
+        except AttributeError:  # not Linux
+            return
+        prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+        if os.getppid() != parent:
+            os._exit(137)
+    return preexec
+
+
+def parent_gone(parent):
+    """True once the process that started this one has died (this one was reparented)."""
+    return os.getppid() != parent
 
 
 def describe_exit(code):
@@ -81,8 +98,22 @@ def describe_exit(code):
     return f"exit code {code}"
 
 
-def run(entry, out):
-    """Runs one case entry of study.json; returns 0 when it finished (now or before), 1 otherwise."""
+def wait_for(driver, parent):
+    """The driver's exit code. Should this worker's parent die (on Linux the worker then gets SIGKILL
+    already), the driver is killed and the worker ends: a safety net where PR_SET_PDEATHSIG is missing."""
+    while True:
+        try:
+            return driver.wait(timeout=0.5)
+        except subprocess.TimeoutExpired:
+            if parent is not None and parent_gone(parent):
+                driver.kill()
+                driver.wait()
+                os._exit(137)
+
+
+def run(entry, out, parent=None):
+    """Runs one case entry of study.json; returns 0 when it finished (now or before), 1 otherwise.
+    parent: the pid of the Study that started this worker (it ends with it), None for a SLURM task."""
     folder = case_dir(out, entry["name"])
     current, changed = state(folder, entry["args"])
     if current == "finished" and not changed:
@@ -118,10 +149,10 @@ def run(entry, out):
 
     start = time.monotonic()
     with open(os.path.join(folder, "stdout.txt"), "w") as so, open(os.path.join(folder, "stderr.txt"), "w") as se:
-        driver = subprocess.Popen(command, stdout=so, stderr=se, preexec_fn=die_with_parent)
+        driver = subprocess.Popen(command, stdout=so, stderr=se, preexec_fn=die_with(os.getpid()))
         signal.signal(signal.SIGTERM, forward)
         signal.signal(signal.SIGINT, forward)
-        code = driver.wait()
+        code = wait_for(driver, parent)
     attempt.update(seconds=round(time.monotonic() - start, 3), exit=code)
     write_json(os.path.join(folder, "case.json"), dict(case_record, command=command, attempts=attempts))
 

@@ -1,10 +1,13 @@
-"""Finds a driver executable and reads its options from `DRIVER --help`."""
+"""Finds a driver executable, reads its options from `DRIVER --help` and has it check a case's
+options with `DRIVER --check` (which validates every option and the scene's set-up, writing nothing)."""
+import concurrent.futures
 import glob
 import os
 import re
 import shutil
 import subprocess
 
+from case_runner import die_with
 from study_file import StudyError
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -53,6 +56,7 @@ class DriverInfo:
                 if not m.group(2):
                     self.flags.add(m.group(1))
         self.supports_restart = "--restart" in result.stdout
+        self.supports_check = "check" in self.flags
 
     def arguments(self, options, where):
         """Driver arguments for option -> value strings; flags (--force) take true/false."""
@@ -69,3 +73,24 @@ class DriverInfo:
             else:
                 args += ["--" + key, value]
         return args
+
+    def check(self, args):
+        """(exit code, stderr) of `DRIVER --check --quiet ARGS`: 0 valid, 2 refused (stderr says why); the
+        code is None when the driver could not be run or took over 2 minutes."""
+        try:
+            result = subprocess.run([self.path, "--check", "--quiet"] + args, capture_output=True, text=True,
+                                    errors="replace", stdin=subprocess.DEVNULL, timeout=120,
+                                    preexec_fn=die_with(os.getpid()))
+        except (OSError, subprocess.TimeoutExpired) as e:
+            return None, str(e)
+        return result.returncode, result.stderr.strip()
+
+
+def run_checks(checks, jobs=None):
+    """checks: (DriverInfo, args) pairs; runs them in parallel (jobs at once, default one per core) and
+    returns their (exit code, stderr) in the same order. Identical pairs run once."""
+    distinct = list(dict.fromkeys((info.path, tuple(args)) for info, args in checks))
+    infos = {info.path: info for info, _ in checks}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 2) as pool:
+        results = dict(zip(distinct, pool.map(lambda key: infos[key[0]].check(list(key[1])), distinct)))
+    return [results[(info.path, tuple(args))] for info, args in checks]

@@ -88,7 +88,8 @@ def run(study_json, out, jobs):
                 entry = todo.pop(0)
                 log = open(os.path.join(log_dir, entry["name"] + ".log"), "w")
                 worker = subprocess.Popen([sys.executable, STUDY_PY, "--run-case", str(entry["index"]),
-                                           "--cases", cases_file], stdout=log, stderr=subprocess.STDOUT)
+                                           "--cases", cases_file], stdout=log, stderr=subprocess.STDOUT,
+                                          preexec_fn=case_runner.die_with(os.getpid()))  # dies with Study
                 running[worker] = (entry, time.monotonic(), log)
             for worker in [w for w in running if w.poll() is not None]:
                 entry, started, log = running.pop(worker)

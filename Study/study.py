@@ -8,18 +8,24 @@ locally with N worker processes or on a SLURM cluster as a job array, and collec
   Study collect STUDY.ini | --out DIR               results.csv, results.h5 and figures/
   Study --run-case I --cases DIR/study.json         run case I alone (what a worker or array task does)
 
+Before anything runs (a dry run too), each driver checks the options of the cases (DRIVER --check:
+every option and the scene's set-up): every case of a study of up to 40 cases, else one case for each
+level of each factor (--check-all: every case; about 0.1 s a case for the paper's scene). A refused
+case stops the study with exit code 2, naming the case and the option and quoting the driver.
+
 Exit codes: 0 done, 1 a case or the scheduler failed, 2 bad input (the message names the option).
 """
 import argparse
 import fcntl
 import os
+import re
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import case_runner  # noqa: E402
 import study_file  # noqa: E402
-from drivers import DriverInfo, find_driver  # noqa: E402
+from drivers import DriverInfo, find_driver, run_checks  # noqa: E402
 from study_file import StudyError  # noqa: E402
 
 
@@ -43,6 +49,9 @@ def make_parser(collect):
     if collect:
         return p
     p.add_argument("--dry-run", action="store_true", help="print the case table and the count; run nothing")
+    p.add_argument("--check-all", action="store_true",
+                   help=f"have the driver check every case's options (DRIVER --check); by default, above "
+                   f"{FULL_CHECK_LIMIT} cases, one case for each level of each factor")
     p.add_argument("--jobs", type=int, default=None,
                    help="cases at once (local: worker processes, default 1; slurm: most array tasks running)")
     p.add_argument("--scheduler", choices=["local", "slurm"], default="local")
@@ -57,8 +66,61 @@ def make_parser(collect):
     return p
 
 
-def expand(args):
-    """Study file -> the study.json dictionary (drivers resolved, arguments checked against --help)."""
+FULL_CHECK_LIMIT = 40  # up to this many cases each is checked by its driver (--check: about 0.1 s each)
+
+
+def cases_to_check(entries, check_all):
+    """The cases whose options the drivers check: all of them (check_all, or few cases), else for each
+    driver a few cases that together hold every level of every factor (chosen greedily: each next
+    case the one with the most levels not yet covered), so that a level a driver refuses is found."""
+    if check_all or len(entries) <= FULL_CHECK_LIMIT:
+        return list(entries)
+    chosen = []
+    for driver in dict.fromkeys(e["driver"] for e in entries):
+        group = [e for e in entries if e["driver"] == driver]
+        todo = {item for e in group for item in e["factors"].items()} - set(group[0]["factors"].items())
+        chosen.append(group[0])
+        while todo:
+            best = max(group, key=lambda e: len(todo & set(e["factors"].items())))
+            chosen.append(best)
+            todo -= set(best["factors"].items())
+    return sorted(chosen, key=lambda e: e["index"])
+
+
+def refused_option(message, options):
+    """The option of the case that the driver's message names (--mu-s), None if it names none."""
+    named = [k for k in options if re.search(rf"--{re.escape(k)}(?![A-Za-z0-9_-])", message)]
+    return max(named, key=len) if named else None
+
+
+def check_cases(study_name, fixed, entries, infos, check_all):
+    """Each driver validates the options of the cases to check (`DRIVER --check`, in parallel);
+    a refusal is a StudyError naming the case, the factor or fixed option and quoting the driver."""
+    checked = [e for e in cases_to_check(entries, check_all) if infos[e["driver"]].supports_check]
+    results = run_checks([(infos[e["driver"]], e["args"]) for e in checked])
+    refused = [(entry, code, message) for entry, (code, message) in zip(checked, results) if code != 0]
+    if refused:
+        entry, code, message = refused[0]
+        others = f" ({len(refused) - 1} more of the {len(checked)} cases checked refused too)" \
+            if len(refused) > 1 else ""
+        driver = os.path.basename(entry["driver"])
+        where = f"study {study_name}, case {entry['name']}"
+        if code != 2:  # not a refusal: the driver could not run, crashed or hung
+            how = case_runner.describe_exit(code) if code is not None else "it could not be run"
+            raise StudyError(f"{where}: `{driver} --check` failed ({how}): \"{message or 'no message'}\"{others}")
+        key = refused_option(message, entry["options"])
+        if key in entry["factors"]:
+            what = f"factor {key} = {entry['factors'][key]} is refused"
+        elif key is not None:
+            what = f"{'fixed ' if key in fixed else ''}option {key} = {entry['options'][key]} is refused"
+        else:
+            what = "its options (" + " ".join(f"{k}={v}" for k, v in entry["factors"].items()) + ") are refused"
+        raise StudyError(f"{where}: {what} by {driver}: \"{message or 'no message'}\"{others}")
+
+
+def expand(args, check=True):
+    """Study file -> the study.json dictionary (drivers resolved, arguments checked against --help and,
+    with check, by the drivers themselves: `DRIVER --check`)."""
     if bool(args.study) == bool(args.preset):
         raise StudyError("give a study file or --preset NAME (one of them)")
     path = study_file.preset_path(args.preset) if args.preset else args.study
@@ -77,6 +139,9 @@ def expand(args):
         entry.update(driver=info.path, restart=info.supports_restart,
                      args=info.arguments(case.options, f"study {study.name}, case {case.name}"))
         entries.append(entry)
+    if check:
+        by_path = {info.path: info for info in infos.values()}
+        check_cases(study.name, study.fixed, entries, by_path, getattr(args, "check_all", False))
     return {"name": study.name, "source": study.source, "out": out, "factors": study.factors,
             "fixed": study.fixed, "tools": study.tools, "sbatch_options": study.sbatch_options, "cases": entries}
 
@@ -122,17 +187,29 @@ def lock_folder(out):
     return lock
 
 
+def read_study_json(path, where):
+    """A study.json written by Study (the frozen case table): a StudyError if it is not one."""
+    study_json = case_runner.read_json(path)
+    keys = {"index", "name", "tool", "driver", "factors", "args"}
+    if not isinstance(study_json, dict) or not isinstance(study_json.get("out"), str) \
+            or not isinstance(study_json.get("cases"), list) \
+            or not all(isinstance(e, dict) and keys <= set(e) for e in study_json["cases"]):
+        raise StudyError(f"{where}: {path} is not a case table written by Study (study.json: JSON with 'out' and "
+                         "'cases'); rerun the study to rewrite it")
+    for key, default in (("name", "study"), ("factors", {}), ("fixed", {})):
+        study_json.setdefault(key, default)
+    return study_json
+
+
 def run_case(args):
     cases_file = args.cases or (os.path.join(args.out, "study.json") if args.out else None)
     if not cases_file:
         raise StudyError("option --run-case needs --cases FILE or --out DIR (with DIR/study.json)")
-    study_json = case_runner.read_json(cases_file)
-    if not isinstance(study_json, dict):
-        raise StudyError(f"option --cases: cannot read {cases_file}")
+    study_json = read_study_json(cases_file, "option --cases")
     if not 0 <= args.run_case < len(study_json["cases"]):
         raise StudyError(f"option --run-case: {args.run_case} is out of range; allowed: 0 <= run-case <= "
                          f"{len(study_json['cases']) - 1}")
-    return case_runner.run(study_json["cases"][args.run_case], study_json["out"])
+    return case_runner.run(study_json["cases"][args.run_case], study_json["out"], parent=os.getppid())
 
 
 def run(args):
@@ -197,9 +274,9 @@ def main(argv):
         if argv[:1] == ["collect"]:
             args = make_parser(collect=True).parse_args(argv[1:])
             if args.study or args.preset:
-                study_json = expand(args)
+                study_json = expand(args, check=False)  # collecting runs nothing: no driver checks
             elif args.out and os.path.isfile(os.path.join(args.out, "study.json")):
-                study_json = case_runner.read_json(os.path.join(args.out, "study.json"))
+                study_json = read_study_json(os.path.join(args.out, "study.json"), "collect")
             else:
                 raise StudyError("collect: give the study file (or --preset) or --out DIR of a study that ran")
             import collect

@@ -11,6 +11,7 @@
 
 `tool` (in [fixed] or [factors]) picks the driver and is not passed to it.
 """
+import ast
 import configparser
 import itertools
 import os
@@ -20,10 +21,12 @@ PRESET_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "presets")
 DEFAULT_TOOLS = {"blade": "BladeSpreading", "roller": "RollerSpreading"}
 SECTIONS = {"study": {"name", "driver"}, "fixed": None, "factors": None,
             "cases": {"list", "select", "exclude"}, "tools": None, "slurm": {"options"}}
-RESERVED = {"out", "quiet", "restart", "help"}  # set by the study tool itself
+RESERVED = {"out", "quiet", "restart", "help", "check", "overwrite"}  # set by the study tool itself
 TABLE_COLUMNS = {"index", "case", "status", "driver", "reason", "mass_fraction", "cv", "energy_balance_error",
                  "wall_seconds", "simulated_time", "particles_inserted", "layer_particles"}  # of results.csv
 NAME_CHARS = re.compile(r"[^A-Za-z0-9.+-]")
+STUDY_NAME = re.compile(r"[A-Za-z0-9+_][A-Za-z0-9.+_-]*")  # one folder name, not '.', '..' or hidden
+MAX_STUDY_FILE = 10 ** 6  # bytes
 
 
 class StudyError(Exception):
@@ -63,15 +66,51 @@ def preset_path(name):
     return path
 
 
+def read_text(path):
+    """The study file as text: UTF-8 (a BOM allowed); a binary file, another encoding or an
+    unreadable file is a StudyError saying so."""
+    try:
+        with open(path, "rb") as f:
+            data = f.read(MAX_STUDY_FILE + 1)
+    except OSError as e:
+        raise StudyError(f"study file {path}: {e.strerror or e}")
+    if len(data) > MAX_STUDY_FILE:
+        raise StudyError(f"study file {path}: larger than {MAX_STUDY_FILE // 1000000} MB: not a study file")
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise StudyError(f"study file {path}: UTF-16 text; save it as UTF-8 (or ASCII)")
+    if b"\0" in data:
+        raise StudyError(f"study file {path}: a binary file (NUL bytes), not a study file (INI text)")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        line = data[:e.start].count(b"\n") + 1
+        raise StudyError(f"study file {path}: not UTF-8 text (byte 0x{data[e.start]:02x} on line {line}); a study "
+                         "file is INI text in UTF-8 (or ASCII)")
+
+
+def shown(line):
+    """A bad line of the file, quoted (configparser gives it as its repr up to Python 3.12)."""
+    if line[:1] in ("'", '"'):
+        try:
+            line = ast.literal_eval(line)
+        except (ValueError, SyntaxError):
+            pass
+    return repr(str(line).strip()[:60])
+
+
 def read_ini(path):
     parser = configparser.ConfigParser(interpolation=None, inline_comment_prefixes=("#", ";"),
                                        empty_lines_in_values=False)
     parser.optionxform = str  # option names keep their case
+    text = read_text(path)
     try:
-        with open(path) as f:
-            parser.read_file(f)
-    except OSError as e:
-        raise StudyError(f"study file {path}: {e.strerror}")
+        parser.read_string(text, source=path)
+    except configparser.MissingSectionHeaderError as e:
+        raise StudyError(f"study file {path}: line {e.lineno}: {e.line.strip()[:60]!r} is outside a section; the "
+                         "file starts with a [section] line ([study], [fixed], [factors], ...)")
+    except configparser.ParsingError as e:  # every bad line, numbered
+        lines = "; ".join(f"line {n}: {shown(line)}" for n, line in e.errors[:3])
+        raise StudyError(f"study file {path}: not INI (KEY = VALUE under [section]): {lines}")
     except configparser.Error as e:
         raise StudyError(f"study file {path}: {e.message if hasattr(e, 'message') else e}")
     for section in parser.sections():
@@ -180,7 +219,13 @@ def combinations(path, parser, factors):
 def load(path, overrides=(), selects=()):
     """Parses and expands a study file; overrides are KEY=VALUE fixed options, selects extra filters."""
     parser = read_ini(path)
-    name = parser.get("study", "name", fallback=os.path.splitext(os.path.basename(path))[0])
+    name = parser.get("study", "name", fallback=None)
+    if name is None:  # the file's name, made a folder name
+        name = re.sub(r"[^A-Za-z0-9.+_-]", "-", os.path.splitext(os.path.basename(path))[0]).lstrip(".-") or "study"
+    elif not STUDY_NAME.fullmatch(name) or len(name) > 100:
+        raise StudyError(f"study file {path}: [study] name = {name!r}: not allowed; the name is a folder in the "
+                         "output folder (out/study/NAME): letters, digits and . + _ - only, starting with a letter, "
+                         "a digit, + or _ (at most 100 characters)")
     fixed = dict(parser["fixed"]) if parser.has_section("fixed") else {}
     factors = {k: parse_levels(path, k, v) for k, v in parser["factors"].items()} \
         if parser.has_section("factors") else {}
@@ -235,6 +280,9 @@ def load(path, overrides=(), selects=()):
         options = {k: v for k, v in fixed.items() if k != "tool"}
         options.update({k: v for k, v in setting.items() if k != "tool"})
         case = Case(len(cases), folder_name(setting), tool, tools[tool] if tool else driver, setting, options)
+        if case.name.startswith("."):  # '..' (a tool named so) would escape the cases folder
+            raise StudyError(f"study file {path}: case {case.index} gets the folder name {case.name!r}; a folder "
+                             "name may not start with '.' (rename the tool or the level)")
         if case.name in names:
             raise StudyError(f"study file {path}: cases {names[case.name]} and {case.index} both get the folder "
                              f"name {case.name}")

@@ -55,6 +55,8 @@ dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
 # Analysis: FitMasterCurve end to end, and Analysis/plot.py on a tiny blade run and on a short
 # BouncingBall run (not a spreading run) (about 40 s).
 add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_master_curve_test.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/fit_master_curve)
+# Corrupt, truncated or repeated inputs of plot.py and FitMasterCurve: exit 2 with a message, no traceback.
+add_test(NAME analysis.BadInput COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis_bad_input_test.py $<TARGET_FILE:FitMasterCurve> ${PROJECT_SOURCE_DIR}/Analysis/plot.py ${CMAKE_CURRENT_BINARY_DIR}/analysis/bad_input)
 add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> $<TARGET_FILE:BouncingBall> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
 
 # The Study tool (Study/): Table 2 expansion, study-file errors, a fake driver (failures, a

@@ -3,7 +3,12 @@
 drivers have it). `--help` looks like a Boost driver's; a run takes --steps steps of --step-seconds,
 writes run.restart after every step (unless FAKE_NO_RESTART is set: then --restart is not offered)
 and finally summary.json, whose results depend on the options only. --fail N exits with code N
-after writing to stderr; --set-cv -1 leaves cv out of the summary. FAKE_LOG: a file that gets each argv."""
+after writing to stderr; --set-cv -1 leaves cv out of the summary. Like the real drivers, it refuses
+(exit 2, naming the option) a value that is not a number or out of range (mu-s and mu-r in [0, 10],
+time-max > 0), an --out folder holding an earlier run unless --overwrite or --restart, and with
+--check only validates the options and exits (0 or 2) writing nothing. FAKE_LOG: a file that gets
+each argv (--check calls included); FAKE_STEP_SECONDS: overrides --step-seconds (a rerun that is
+quicker but has the same options)."""
 import json
 import os
 import sys
@@ -11,13 +16,17 @@ import time
 
 RESTART = not os.environ.get("FAKE_NO_RESTART")
 OPTIONS = {"mu-s": 0.5, "mu-r": 0.1, "tool-speed": 0.1, "bond-number": 0.0, "steps": 5, "step-seconds": 0.05,
-           "fail": 0, "set-cv": 0.0, "seed": 1}
+           "fail": 0, "set-cv": 0.0, "seed": 1, "time-max": 1.0}
+RANGES = {"mu-s": (0.0, 10.0), "mu-r": (0.0, 10.0), "time-max": (1e-300, float("inf"))}
+RUN_FILES = ("summary.json", "run.restart")
 
 
 def usage():
     lines = ["Fake options (SI units):", "  -h [ --help ]                 print this help and exit",
              "  --out arg (=out/Fake)         output folder", "  --quiet                       no progress line",
-             "  --force                       run anyway"]
+             "  --force                       run anyway",
+             "  --overwrite                   replace the earlier run in --out",
+             "  --check                       check the options and exit: 0 valid, 2 refused"]
     lines += [f"  --{k} arg (={v})              option {k}" for k, v in OPTIONS.items()]
     lines += ["                                (a continuation line naming --not-an-option)"]
     if RESTART:
@@ -33,9 +42,11 @@ def main(argv):
         usage()
         return 0
     values, out, restart, i = dict(OPTIONS), "out/Fake", None, 0
+    switches = set()
     while i < len(argv):
         key = argv[i][2:]
-        if key in ("quiet", "force"):
+        if key in ("quiet", "force", "overwrite", "check"):
+            switches.add(key)
             i += 1
             continue
         if i + 1 >= len(argv):
@@ -46,11 +57,31 @@ def main(argv):
         elif key == "restart" and RESTART:
             restart = argv[i + 1]
         elif key in OPTIONS:
-            values[key] = type(OPTIONS[key])(float(argv[i + 1]))
+            try:
+                values[key] = type(OPTIONS[key])(float(argv[i + 1]))
+            except ValueError:
+                print(f"Fake: error: option --{key}: '{argv[i + 1]}' is not a number", file=sys.stderr)
+                return 2
+            lo, hi = RANGES.get(key, (-float("inf"), float("inf")))
+            if not lo <= values[key] <= hi:
+                print(f"Fake: error: option --{key}: {argv[i + 1]} is out of range; allowed: {lo:g} <= {key} <= {hi:g}",
+                      file=sys.stderr)
+                return 2
         else:
             print(f"Fake: error: unknown option --{key}", file=sys.stderr)
             return 2
         i += 2
+    if "check" in switches:
+        if "quiet" not in switches:
+            print("Fake: the options are valid")
+        return 0
+    earlier = [name for name in RUN_FILES if os.path.exists(os.path.join(out, name))]
+    if earlier and not restart and "overwrite" not in switches:
+        print(f"Fake: error: option --out: '{out}' holds an earlier run ({', '.join(earlier)}); give --overwrite "
+              "to replace it, or --restart to resume it", file=sys.stderr)
+        return 2
+    for name in earlier if not restart else []:
+        os.remove(os.path.join(out, name))
     os.makedirs(out, exist_ok=True)
     start, step = time.monotonic(), 0
     if restart:
@@ -58,7 +89,7 @@ def main(argv):
             step = json.load(f)["step"]
     first = step
     while step < values["steps"]:
-        time.sleep(values["step-seconds"])
+        time.sleep(float(os.environ.get("FAKE_STEP_SECONDS", values["step-seconds"])))
         step += 1
         if RESTART:
             with open(os.path.join(out, "run.restart.tmp"), "w") as f:

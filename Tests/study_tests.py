@@ -1,11 +1,14 @@
 #!/usr/bin/python3
 """Tests of the Study tool (Study/) that need no real simulation: the expansion of the
-paper's Table 2, the study file's errors, local runs of a fake driver (failures, a killed case
-resumed from its restart file or rerun without one, changed options), collection and the fit.
+paper's Table 2, the study file's errors (malformed or binary files, names leaving the output
+folder), the drivers' --check of every level before anything runs, local runs of a fake driver
+(failures, a killed case resumed from its restart file or rerun without one, changed options, the
+Study itself killed: its workers and drivers die with it), collection and the fit.
 usage: study_tests.py SOURCE_DIR BUILD_DIR"""
 import csv
 import json
 import os
+import random
 import shutil
 import signal
 import subprocess
@@ -38,6 +41,12 @@ def read_text(path):
 def load_json(path):
     with open(path) as f:
         return json.load(f)
+
+
+def read_calls(log):
+    """The argument lists the fake driver logged (FAKE_LOG), one JSON list a line."""
+    with open(log) as f:
+        return [json.loads(line) for line in f]
 
 
 def study(args, env=None, **kw):
@@ -86,8 +95,12 @@ class Table2Expansion(Folder):
         self.assertEqual(by_name["roller_mu-s0.05_mu-r0.005_bond-number15_tool-speed0.1"].driver, "RollerSpreading")
 
     def test_dry_run_of_the_paper_preset_with_the_built_drivers(self):
+        start = time.monotonic()
         result = study(["--preset", "paper", "--dry-run", "--out", self.dir])
+        seconds = time.monotonic() - start
         self.assertEqual(result.returncode, 0, result.stderr)
+        # the drivers check one case per level of each factor (14, about 1 s); all 756 would take 80 s
+        self.assertLess(seconds, 30.0, "the driver checks of a dry run take too long")
         lines = result.stdout.splitlines()
         self.assertTrue(lines[-1].startswith("756 cases of study paper"), lines[-1])
         self.assertEqual(len(lines), 1 + 756 + 1)
@@ -250,6 +263,238 @@ class Collection(Folder):
         self.assertEqual(fit["n"], 8)
         for name in ("mf_maps_all.png", "cv_mf.png", "retained_psd_all.png"):
             self.assertGreater(os.path.getsize(os.path.join(out, "figures", name)), 10000, name)
+
+
+class DriverChecks(Folder):
+    """Every case's options are validated by its driver (`DRIVER --check`) at expansion: a level the
+    driver refuses stops the study before any case runs, naming the case and the factor and quoting
+    the driver's message."""
+
+    def refused(self, path, *words, env=None, args=()):
+        out = os.path.join(self.dir, "out")
+        log = os.path.join(self.dir, "argv.log")
+        if os.path.exists(log):
+            os.remove(log)
+        result = study([path, "--out", out, *args], env=dict(env or {}, FAKE_LOG=log))
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertNotIn("Traceback", result.stderr)
+        for word in words:
+            self.assertIn(word, result.stderr)
+        self.assertFalse(os.path.exists(out), "a refused study must create no folder")
+        calls = read_calls(log) if os.path.exists(log) else []
+        self.assertEqual([c for c in calls if "--help" not in c and "--check" not in c], [],
+                         "only --help and --check may run before the study is accepted")
+        return result, [c for c in calls if "--check" in c]
+
+    def test_a_level_out_of_the_drivers_range_is_refused_before_anything_runs(self):
+        result, checks = self.refused(self.fake_study("mu-s = 0.1, 20\nmu-r = 0.1, 0.2"), "case mu-s20_mu-r0.1",
+                                      "factor mu-s = 20 is refused by study_fake_driver.py",
+                                      '"Fake: error: option --mu-s: 20 is out of range; allowed: 0 <= mu-s <= 10"')
+        self.assertEqual(len(checks), 4, "a small study: every case checked")
+
+    def test_a_fixed_option_that_is_not_a_number_is_refused(self):
+        self.refused(self.fake_study("mu-s = 0.1, 0.2", fixed="time-max = abc\n"), "case mu-s0.1",
+                     "fixed option time-max = abc is refused", "'abc' is not a number")
+        self.refused(self.fake_study("mu-s = 0.1, 0.2"), "option time-max = 0 is refused", args=["--set", "time-max=0"])
+
+    def test_a_large_study_checks_one_case_per_level_unless_check_all(self):
+        mu_s = ", ".join(f"0.{i}" for i in range(1, 10))
+        path = self.fake_study(f"mu-s = {mu_s}\nmu-r = 0.1, 0.2, 0.3, 0.4, 11")  # 45 cases
+        result, checks = self.refused(path, "factor mu-r = 11 is refused", "allowed: 0 <= mu-r <= 10")
+        self.assertLessEqual(len(checks), 9, f"{len(checks)} checks: expected one per level of mu-s")
+        result, checks = self.refused(path, "factor mu-r = 11 is refused", args=["--check-all"])
+        self.assertEqual(len(checks), 45)
+        log = os.path.join(self.dir, "argv.log")
+        os.remove(log)
+        ok = study([self.fake_study(f"mu-s = {mu_s}\nmu-r = 0.1, 0.2, 0.3, 0.4, 1"), "--out", self.dir, "--dry-run"],
+                   env={"FAKE_LOG": log})
+        self.assertEqual(ok.returncode, 0, ok.stderr)
+        checked = [c for c in read_calls(log) if "--check" in c]
+        levels = {(c[i], c[i + 1]) for c in checked for i in range(len(c) - 1) if c[i] in ("--mu-s", "--mu-r")}
+        self.assertEqual(len(levels), 9 + 5, f"every level of each factor checked: {sorted(levels)}")
+
+    def test_the_real_drivers_refuse_with_their_own_message(self):
+        for factor, message in (("mu-s = 0.1, 20", "factor mu-s = 20 is refused by BladeSpreading: "
+                                 '"BladeSpreading: error: option --mu-s: 20 is out of range'),
+                                ("time-max = 0.1, abc", "factor time-max = abc is refused by BladeSpreading")):
+            path = self.write("real.ini", f"[study]\nname = real\ndriver = BladeSpreading\n[factors]\n{factor}\n")
+            self.refused(path, message)
+        result = study(["--preset", "tiny", "--set", "time-max=abc", "--out", os.path.join(self.dir, "out")])
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertIn("fixed option time-max = abc is refused by BladeSpreading", result.stderr)
+        self.assertIn("'--time-max' is invalid", result.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir, "out")))
+
+
+class StudyNames(Folder):
+    def test_a_name_leaving_the_output_folder_is_refused(self):
+        work = os.path.join(self.dir, "work")
+        os.makedirs(work)
+        for name in ("../../escaped", os.path.join(self.dir, "absolute"), "..", ".", "a/b", ".hidden"):
+            path = self.write("named.ini", f"[study]\nname = {name}\ndriver = {FAKE}\n[factors]\nsteps = 1, 2\n")
+            result = study([path, "--no-collect"], cwd=work)
+            self.assertEqual(result.returncode, 2, f"name = {name}: {result.stdout}{result.stderr}")
+            self.assertIn(f"[study] name = {name!r}: not allowed", result.stderr)
+            self.assertEqual(sorted(os.listdir(self.dir)), ["named.ini", "work"], f"name = {name}")
+            self.assertEqual(os.listdir(work), [], f"name = {name}")
+        path = self.write("tool.ini", f"[study]\nname = t\n[factors]\ntool = ..\n[tools]\n.. = {FAKE}\n")
+        result = study([path, "--out", os.path.join(work, "out")])
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertIn("folder name '..'", result.stderr)
+        ok = self.write("my study_1.ini", f"[study]\ndriver = {FAKE}\n[factors]\nsteps = 1, 2\n")
+        result = study([ok, "--dry-run"], cwd=work)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertIn("of study my-study_1 in " + os.path.join(work, "out", "study", "my-study_1"), result.stdout)
+
+
+class MalformedStudyFiles(Folder):
+    """A study file that is binary, not UTF-8, truncated or otherwise not INI: exit 2 and a message
+    naming the file, never a traceback."""
+
+    def expect_message(self, args, *words):
+        result = study(args + ["--out", os.path.join(self.dir, "out"), "--dry-run"])
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertNotIn("Traceback", result.stderr)
+        self.assertTrue(result.stderr.startswith("Study: error: "), result.stderr)
+        for word in words:
+            self.assertIn(word, result.stderr)
+
+    def write_bytes(self, name, data):
+        path = os.path.join(self.dir, name)
+        with open(path, "wb") as f:
+            f.write(data)
+        return path
+
+    def test_binary_and_malformed_files_get_a_message(self):
+        rng = random.Random(3)
+        noise = bytes(rng.randrange(256) for _ in range(4000))
+        self.expect_message([self.write_bytes("random.ini", noise)], "random.ini", "binary file")
+        high = bytes(rng.randrange(128, 256) for _ in range(4000))  # no NUL, not UTF-8
+        self.expect_message([self.write_bytes("high.ini", high)], "high.ini", "not UTF-8")
+        text = f"[study]\nname = u\ndriver = {FAKE}\n[factors]\nmu-s = 0.1, 0.2\n"
+        self.expect_message([self.write_bytes("utf16.ini", text.encode("utf-16"))], "utf16.ini", "UTF-16")
+        self.expect_message([self.write_bytes("latin1.ini", "[study]\nname = caf\xe9\n".encode("latin-1"))],
+                            "latin1.ini", "not UTF-8", "line 2")
+        for cut in (5, 12, len(text) - 9):  # '[study]\nname', a half section header, 'mu-s = 0.'
+            self.expect_message([self.write_bytes("truncated.ini", text[:cut].encode())], "truncated.ini")
+        self.expect_message([self.write_bytes("nosection.ini", b"name = x\n")], "outside a section")
+        self.expect_message([self.write_bytes("header.ini", b"[stu")], "'[stu'", "outside a section")
+        self.expect_message([self.write_bytes("noequals.ini", b"[study]\nname = x\ndriver\n")], "line 3",
+                            "'driver'")
+        self.expect_message([self.write_bytes("twice.ini", b"[study]\nname = a\nname = b\n")], "name")
+        self.expect_message([self.dir], self.dir)
+        self.write_bytes("utf8bom.ini", b"\xef\xbb\xbf" + text.encode())  # a BOM is fine
+        result = study([os.path.join(self.dir, "utf8bom.ini"), "--out", os.path.join(self.dir, "out"), "--dry-run"])
+        self.assertEqual(result.returncode, 0, result.stderr)
+
+    def test_mutated_study_files_raise_only_study_errors(self):
+        seeds = [read_text(study_file.preset_path(n)) for n in ("paper", "demo", "tiny")]
+        seeds.append(read_text(self.fake_study("mu-s = 0.1, 0.2\nmu-r = 1, 2", extra="[cases]\nlist =\n  seed=1\n"
+                                               "  seed=2\nselect = mu-s=0.1|0.2\nexclude = mu-r=1\n[tools]\n"
+                                               "blade = B\n[slurm]\noptions = --x\n")))
+        alphabet = b"[]=:|,;# \n\t.-_/\\\xc3\xa9\x80\x00\xfftool01"
+        rng = random.Random(11)
+        path = os.path.join(self.dir, "mutated.ini")
+        for _ in range(2000):
+            data = bytearray(rng.choice(seeds).encode())
+            for _ in range(rng.randint(1, 6)):
+                at, op = rng.randrange(len(data) + 1), rng.randrange(4)
+                if op == 0:
+                    data[at:at] = bytes(rng.choice(alphabet) for _ in range(rng.randint(1, 4)))
+                elif op == 1:
+                    del data[at:at + rng.randint(1, 30)]
+                elif op == 2:
+                    del data[at:]
+                elif data:
+                    data[rng.randrange(len(data))] = rng.randrange(256)
+            with open(path, "wb") as f:
+                f.write(data)
+            try:
+                study_file.load(path, rng.choice([[], ["a=1"], ["=x"]]), rng.choice([[], ["mu-s=0.1"], ["x"]]))
+            except study_file.StudyError:
+                pass
+            except Exception as e:
+                self.fail(f"{type(e).__name__}: {e} for the study file {bytes(data)!r}")
+
+    def test_a_malformed_case_table_gets_a_message(self):
+        for name, text in (("list.json", "[1, 2]"), ("keys.json", '{"out": "/x", "cases": [{"name": 1}]}'),
+                           ("binary.json", "\x00\x01")):
+            path = self.write(name, text)
+            result = study(["--run-case", "0", "--cases", path])
+            self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+            self.assertIn(f"{name} is not a case table written by Study", result.stderr)
+            os.makedirs(os.path.join(self.dir, name + ".d"))
+            shutil.copy(path, os.path.join(self.dir, name + ".d", "study.json"))
+            result = study(["collect", "--out", os.path.join(self.dir, name + ".d")])
+            self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+            self.assertNotIn("Traceback", result.stderr)
+
+
+def process_state(pid):
+    """The state letter of /proc/PID/stat (R, S, Z, ...), None once the process is gone."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return None
+
+
+def processes_naming(path):
+    """The live processes (not zombies) with an argument that contains path (workers and drivers)."""
+    pids = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/cmdline", "rb") as f:
+                argv = f.read().split(b"\0")
+        except OSError:
+            continue
+        if int(pid) != os.getpid() and any(path.encode() in a for a in argv) and process_state(pid) not in (None, "Z"):
+            pids.append(int(pid))
+    return pids
+
+
+class KilledStudy(Folder):
+    def test_a_child_whose_parent_died_before_it_set_pdeathsig_ends_at_once(self):
+        import case_runner
+        flag = os.path.join(self.dir, "ran")
+        code = subprocess.run([sys.executable, "-c", f"open({flag!r}, 'w')"],
+                              preexec_fn=case_runner.die_with(os.getpid() + 1000000)).returncode  # not our pid
+        self.assertEqual(code, 137)
+        self.assertFalse(os.path.exists(flag), "the child must not run when its parent is already gone")
+        self.assertEqual(subprocess.run([sys.executable, "-c", f"open({flag!r}, 'w')"],
+                                        preexec_fn=case_runner.die_with(os.getpid())).returncode, 0)
+        self.assertTrue(os.path.exists(flag))
+
+    def test_workers_and_drivers_die_with_a_study_killed_by_sigkill(self):
+        out = os.path.join(self.dir, "out")
+        path = self.fake_study("mu-s = 0.1, 0.2", fixed="steps = 400\nstep-seconds = 0.05\n")  # 20 s a case
+        first = subprocess.Popen(STUDY + [path, "--out", out, "--jobs", "2"], stdout=subprocess.DEVNULL,
+                                 stderr=subprocess.DEVNULL, env=dict(os.environ, DPM_BUILD_DIR=BUILD))
+        try:
+            drivers = [wait_for_driver(os.path.join(out, "cases", name)) for name in ("mu-s0.1", "mu-s0.2")]
+            time.sleep(0.5)
+            workers = [pid for pid in processes_naming(out) if pid not in drivers and pid != first.pid]
+            self.assertEqual(len(workers), 2, f"two workers besides the drivers {drivers}: {workers}")
+            first.kill()
+            first.wait()
+            end = time.monotonic() + 5.0
+            while time.monotonic() < end and processes_naming(out):
+                time.sleep(0.05)
+            left = processes_naming(out)
+            self.assertEqual(left, [], f"still running 5 s after the Study was killed (workers {workers}, "
+                                       f"drivers {drivers})")
+        finally:
+            first.kill()
+            for pid in processes_naming(out):  # only the processes of this study (their arguments name out)
+                os.kill(pid, signal.SIGKILL)
+        # the rerun takes the lock at once and resumes both cases from their restart files (the fake
+        # driver, like the real ones, refuses a folder with an earlier run unless --restart)
+        again = study([path, "--out", out, "--jobs", "2"], env={"FAKE_STEP_SECONDS": "0.001"}, timeout=60)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        self.assertEqual([r["status"] for r in self.read_csv(out)], ["finished", "finished"])
+        for name in ("mu-s0.1", "mu-s0.2"):
+            record = load_json(os.path.join(out, "cases", name, "case.json"))
+            self.assertEqual([a["resumed"] for a in record["attempts"]], [False, True], name)
 
 
 class SlurmScript(Folder):

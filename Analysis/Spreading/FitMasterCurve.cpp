@@ -1,11 +1,18 @@
 // FitMasterCurve RUN... [--out fit.json] [--group-by KEY]: fits the paper's master curve
 // cv = ((MF/d1)^p1 + (MF/d2)^p2)^-1 (MF in %) to the runs' summary.json files (a file, or a run
-// folder holding one). Exit codes: 0 fitted, 1 the fit failed, 2 bad input.
+// folder holding one). Exit codes: 0 fitted, 1 the fit failed, 2 bad input (a message naming it:
+// an unreadable or malformed summary, a run given twice, d1 or p1 not a positive finite number).
+#include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -21,6 +28,8 @@
 namespace {
 
 const char* const program = "FitMasterCurve";
+constexpr std::uintmax_t maxSummaryBytes = 64u << 20;
+constexpr int maxSummaryDepth = 100;
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -30,8 +39,61 @@ struct Points {
   std::vector<double> mf, cv;
 };
 
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
 std::string summaryPath(const std::string& run) {
-  return std::filesystem::is_directory(run) ? (std::filesystem::path(run) / "summary.json").string() : run;
+  std::error_code ec;
+  return std::filesystem::is_directory(run, ec) ? (std::filesystem::path(run) / "summary.json").string() : run;
+}
+
+// The same summary.json named twice (a folder and its file, ./a and a, a link) would count its point twice.
+void refuseRepeatedRuns(const std::vector<std::string>& runs) {
+  std::map<std::string, std::string> seen;  // canonical summary path -> the RUN argument naming it
+  for (const std::string& run : runs) {
+    std::error_code ec;
+    std::string key = std::filesystem::weakly_canonical(summaryPath(run), ec).string();
+    if (ec) key = std::filesystem::absolute(summaryPath(run), ec).lexically_normal().string();
+    const auto [at, fresh] = seen.emplace(key, run);
+    if (!fresh)
+      throw BadInput("run '" + run + "' is given twice" + (at->second == run ? "" : " (also as '" + at->second + "')") +
+                     ": each run's point counts once");
+  }
+}
+
+// The text of a summary.json; a file that cannot be one (unreadable, a folder, huge, nested deeper
+// than any summary, which would overflow the JSON parser's stack) is bad input.
+std::string readSummaryText(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw BadInput("cannot read '" + path + "': it is a folder");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (!ec && size > maxSummaryBytes)
+    throw BadInput("'" + path + "' is " + std::to_string(size >> 20) + " MB: too large for a run's summary.json");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw BadInput("cannot read '" + path + "': " + std::strerror(errno));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw BadInput("cannot read '" + path + "': " + std::strerror(errno));
+  int depth = 0;
+  bool inString = false, escaped = false;
+  for (const char c : text) {
+    if (inString) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') inString = false;
+    } else if (c == '"') {
+      inString = true;
+    } else if (c == '{' || c == '[') {
+      if (++depth > maxSummaryDepth)
+        throw BadInput("'" + path + "' is nested deeper than " + std::to_string(maxSummaryDepth) +
+                       " levels: not a run's summary.json");
+    } else if (c == '}' || c == ']') {
+      --depth;
+    }
+  }
+  return text;
 }
 
 // Adds the run's (MF %, cv) to its group; runs without a cv or with MF = 0 are reported and skipped.
@@ -39,13 +101,20 @@ void readRun(const std::string& run, const std::string& groupBy, std::map<std::s
              std::size_t& skipped, bool quiet) {
   const std::string path = summaryPath(run);
   boost::property_tree::ptree tree;
+  std::istringstream text(readSummaryText(path));
   try {
-    boost::property_tree::read_json(path, tree);
+    boost::property_tree::read_json(text, tree);
   } catch (const boost::property_tree::json_parser_error& e) {
     throw BadInput("cannot read '" + path + "': " + e.message() + (e.line() ? " (line " + std::to_string(e.line()) + ")" : ""));
   }
+  if (!tree.get_child_optional("mass_fraction"))
+    throw BadInput("'" + path + "' has no mass_fraction: is it a spreading run's summary.json?");
   const auto mf = tree.get_optional<double>("mass_fraction");
-  if (!mf) throw BadInput("'" + path + "' has no mass_fraction: is it a spreading run's summary.json?");
+  if (!mf || !std::isfinite(*mf) || *mf < 0.0 || *mf > 1.0)
+    throw BadInput("'" + path + "': mass_fraction " +
+                   (tree.get_child("mass_fraction").empty() ? "'" + tree.get<std::string>("mass_fraction") + "'"
+                                                            : std::string("(an object or a list)")) +
+                   " is not a fraction (a number in [0, 1])");
   std::string group = "all";
   if (!groupBy.empty()) {
     const auto value = tree.get_optional<std::string>(groupBy);
@@ -105,7 +174,11 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (runs.empty()) throw BadInput("no runs given (see --help)");
-  if (!(fixed.d1 > 0.0)) throw BadInput("option --d1 must be positive");
+  if (!(fixed.d1 > 0.0) || !std::isfinite(fixed.d1))
+    throw BadInput("option --d1: " + number(fixed.d1) + " is out of range; allowed: 0 < d1 < inf");
+  if (!(fixed.p1 > 0.0) || !std::isfinite(fixed.p1))
+    throw BadInput("option --p1: " + number(fixed.p1) + " is out of range; allowed: 0 < p1 < inf");
+  refuseRepeatedRuns(runs);
 
   std::map<std::string, dpm::MasterCurveFit> fits;
   std::map<std::string, Points> groups;
