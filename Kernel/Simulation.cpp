@@ -306,7 +306,6 @@ void Simulation::removeParticles(const std::vector<std::uint32_t>& slots) {
 }
 
 void Simulation::resetForces(std::size_t i) {
-  if (!externalForce_.empty()) externalForce_[i].setZero();
   particles_.force[i] = particles_.mass[i] * gravity_;
   particles_.nonConservativeForce[i].setZero();
   particles_.dampingForce[i].setZero();
@@ -370,7 +369,13 @@ void Simulation::kick(std::size_t i, double halfStep) {
   dissipation_.total[i] -= 0.5 * halfStep * (p.nonConservativeForce[i].dot(vSum) + p.torque[i].dot(wSum));
   dissipation_.normal[i] -= 0.5 * halfStep * p.dampingForce[i].dot(vSum);
   dissipation_.rolling[i] -= 0.5 * halfStep * p.rollingTorque[i].dot(wSum);
-  if (!externalForce_.empty()) externalWork_[i] += 0.5 * halfStep * externalForce_[i].dot(vSum);
+}
+
+template <class Loop>
+void Simulation::withExternalForces(Loop&& loop) {
+  // the sweeps are compiled twice: a scene without external forces pays nothing for them
+  if (externalForce_.empty()) loop(std::false_type{});
+  else loop(std::true_type{});
 }
 
 void Simulation::addExternalForce(std::size_t i, const Vec3& f) {
@@ -384,24 +389,38 @@ void Simulation::addExternalForce(std::size_t i, const Vec3& f) {
 
 void Simulation::firstHalfKickAndDrift() {
   const double dt = timeStep_;
-  pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t i = first; i < last; ++i) {
-      kick(i, 0.5 * dt);
-      particles_.position[i] += dt * particles_.velocity[i];
-      resetForces(i);  // the old forces are spent (in the same pass: one sweep over memory)
-    }
+  withExternalForces([&](auto external) {
+    pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+      for (std::size_t i = first; i < last; ++i) {
+        Vec3 v0;
+        if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
+        kick(i, 0.5 * dt);
+        if constexpr (decltype(external)::value) {
+          externalWork_[i] += 0.25 * dt * externalForce_[i].dot(v0 + particles_.velocity[i]);
+          externalForce_[i].setZero();
+        }
+        particles_.position[i] += dt * particles_.velocity[i];
+        resetForces(i);  // the old forces are spent (in the same pass: one sweep over memory)
+      }
+    });
   });
   time_ += dt;
   for (auto& w : walls_) w->moveTo(time_);
 }
 
 void Simulation::secondHalfKick() {
-  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-    pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-      for (std::size_t i = first; i < last; ++i) {
-        addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
-        kick(i, 0.5 * timeStep_);
-      }
+  withExternalForces([&](auto external) {
+    withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
+      pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+        for (std::size_t i = first; i < last; ++i) {
+          addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
+          Vec3 v0;
+          if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
+          kick(i, 0.5 * timeStep_);
+          if constexpr (decltype(external)::value)
+            externalWork_[i] += 0.25 * timeStep_ * externalForce_[i].dot(v0 + particles_.velocity[i]);
+        }
+      });
     });
   });
 }

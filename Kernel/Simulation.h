@@ -183,6 +183,8 @@ class Simulation {
   void initialForces();  // the same forces at the start, before the first step
   void step();
   void kick(std::size_t i, double halfStep);
+  template <class Loop>
+  void withExternalForces(Loop&& loop);  // loop(std::true_type) once external forces are used
   void writeSnapshot();
   void writeEnergySample();
   void writeSummary(double wallSeconds, const std::string& stopReason);
