@@ -3,6 +3,7 @@ add_library(dpm_kernel STATIC
   Options.cpp
   Simulation.cpp
   SimulationOutput.cpp
+  SimulationParticles.cpp
   SimulationRestart.cpp
   ThreadPool.cpp
   WallContacts.cpp)

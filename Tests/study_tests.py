@@ -24,7 +24,7 @@ sys.path.insert(0, os.path.join(SOURCE, "Study"))
 import slurm_backend  # noqa: E402
 import study_file  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver_process import find_driver  # noqa: E402
+from driver_process import command_lines, find_driver  # noqa: E402
 
 STUDY = [sys.executable, os.path.join(SOURCE, "Study", "study.py")]
 FAKE = os.path.join(SOURCE, "Tests", "study_fake_driver.py")
@@ -442,12 +442,7 @@ def process_state(pid):
 def processes_naming(path):
     """The live processes (not zombies) with an argument that contains path (workers and drivers)."""
     pids = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
-                argv = f.read().split(b"\0")
-        except OSError:
-            continue
+    for pid, argv in command_lines():
         if int(pid) != os.getpid() and any(path.encode() in a for a in argv) and process_state(pid) not in (None, "Z"):
             pids.append(int(pid))
     return pids
