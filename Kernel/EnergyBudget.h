@@ -7,6 +7,20 @@
 
 namespace dpm {
 
+// Keeps the entries newToOld of a per-slot array (in that order) and returns the sum of the
+// entries dropped, taken in ascending slot order.
+template <class T>
+T keepSlots(std::vector<T>& v, const std::vector<std::uint32_t>& newToOld, T dropped) {
+  std::vector<bool> kept(v.size(), false);
+  for (std::uint32_t k : newToOld) kept[k] = true;
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!kept[i]) dropped += v[i];
+  std::vector<T> next(newToOld.size());
+  for (std::size_t k = 0; k < newToOld.size(); ++k) next[k] = v[newToOld[k]];
+  v.swap(next);
+  return dropped;
+}
+
 // Energy dissipated so far, per particle slot: in all (`total`), and the parts of the normal
 // dashpots and of rolling friction (sliding friction has the rest). Deleted particles leave
 // theirs in `removed`.
@@ -21,17 +35,8 @@ struct Dissipation {
   }
   // Keeps the slots newToOld (in that order); the others' energy goes to `removed`.
   void keep(const std::vector<std::uint32_t>& newToOld) {
-    std::vector<bool> kept(total.size(), false);
-    for (std::uint32_t k : newToOld) kept[k] = true;
     std::vector<double>* channels[3] = {&total, &normal, &rolling};
-    for (int c = 0; c < 3; ++c) {
-      std::vector<double>& v = *channels[c];
-      for (std::size_t i = 0; i < v.size(); ++i)
-        if (!kept[i]) removed[c] += v[i];
-      std::vector<double> next(newToOld.size());
-      for (std::size_t k = 0; k < newToOld.size(); ++k) next[k] = v[newToOld[k]];
-      v.swap(next);
-    }
+    for (int c = 0; c < 3; ++c) removed[c] = keepSlots(*channels[c], newToOld, removed[c]);
   }
 };
 

@@ -16,20 +16,8 @@ void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
   if (!externalForce_.empty()) {  // the external forces of this step and the work they did so far
     externalForce_.resize(particles_.size(), Vec3::Zero());
     externalWork_.resize(particles_.size(), 0.0);
-    std::vector<Vec3> force(newToOld.size());
-    std::vector<double> work(newToOld.size());
-    double kept = 0.0;
-    for (std::size_t k = 0; k < newToOld.size(); ++k) {
-      force[k] = externalForce_[newToOld[k]];
-      work[k] = externalWork_[newToOld[k]];
-    }
-    std::vector<bool> stays(externalWork_.size(), false);
-    for (std::uint32_t k : newToOld) stays[k] = true;
-    for (std::size_t i = 0; i < externalWork_.size(); ++i)
-      if (!stays[i]) kept += externalWork_[i];
-    externalWorkOfRemoved_ += kept;
-    externalForce_.swap(force);
-    externalWork_.swap(work);
+    keepSlots(externalForce_, newToOld, Vec3(Vec3::Zero()));
+    externalWorkOfRemoved_ = keepSlots(externalWork_, newToOld, externalWorkOfRemoved_);
   }
   particles_.permute(newToOld);
   for (auto& wc : wallContacts_) wc.remap(oldToNew);
