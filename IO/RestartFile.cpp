@@ -11,7 +11,7 @@ namespace dpm {
 
 namespace {
 const std::string magic = "PowderDPM restart\n";
-constexpr std::uint64_t formatVersion = 5;  // 2: dissipation split by cause; 3: block-indexed pair list; 4: insertion; 5: external forces
+constexpr std::uint64_t formatVersion = 6;  // 2: dissipation split by cause; 3: block-indexed pair list; 4: insertion; 5: external forces; 6: contact histories by law
 
 std::uint64_t checksum(const std::string& bytes) {  // FNV-1a, 64 bit
   std::uint64_t h = 1469598103934665603ull;

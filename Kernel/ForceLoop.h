@@ -1,10 +1,12 @@
 #pragma once
-// The per-contact loops, instantiated once per composed contact law. Forces on a particle are
+// The per-contact loops of the force engine, instantiated once per composed contact law, with the
+// law's history of each pair and wall contact. Forces on a particle are
 // always summed in the same order, whatever the number of threads: its shares of pairs with lower
 // slots of its own block (ascending), its own pairs (partners ascending), the walls in the order
 // they were added, then its shares of pairs from earlier blocks (ascending).
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "Kernel/EnergyBudget.h"
 #include "Kernel/ForceTally.h"
@@ -41,6 +43,7 @@ inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCan
   g.overlapRate = -vrel.dot(g.normal);
   g.armI = p.radius[i] - 0.5 * c.overlap;
   g.armJ = 0.0;
+  if constexpr (Law::needsMass) g.effectiveMass = p.mass[i];
   if constexpr (Law::sliding) g.contactVelocity = vrel - g.armI * p.angularVelocity[i].cross(g.normal);
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - c.wallSpin;
   return g;
@@ -64,31 +67,30 @@ struct PairPassScratch {
 };
 
 namespace detail {
-// Response of listed pair k = (i, partner[k]); false when the pair does not interact (its springs,
-// if any, are released and their energy added to `dissipated`).
+// Response of listed pair k = (i, partner[k]) with history h; false when the pair does not
+// interact (its history, if any, is released and its energy added to `dissipated`).
 template <class Law>
-inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairParameters& pp, std::size_t i,
-                         std::uint32_t k, const PeriodicBox& box, double dt, ContactResponse& resp,
-                         double& dissipated, double& dissipatedRolling, ForceTally& tally) {
+inline bool pairResponse(const ParticleStore& p, const NeighbourList& nl, const PairParameters& pp, std::size_t i,
+                         std::uint32_t k, const PeriodicBox& box, double dt, typename Law::History& h,
+                         ContactResponse& resp, double& dissipated, double& dissipatedRolling, ForceTally& tally) {
   const std::uint32_t j = nl.partner[k];
   const double ri = p.radius[i], rj = p.radius[j];
   const double sumR = ri + rj;
-  // R_eff is needed before the reach test only for the adhesion range
-  const double reff = Law::adhesion ? ri * rj / sumR : 0.0;
+  // R_eff is needed before the reach test only for the cohesion range
+  const double reff = Law::hasRange ? ri * rj / sumR : 0.0;
   const Vec3 r = p.position[i] - p.position[j] - box.shift(nl.image[k]);
   const double d2 = r.squaredNorm();
   const double reach = sumR + Law::range(pp, reff);
-  Vec3* sk = Law::sliding ? nl.slidingSpring.data() + k : nullptr;
-  Vec3* rk = Law::rolling ? nl.rollingSpring.data() + k : nullptr;
   if (d2 >= reach * reach) {
-    if constexpr (Law::torques) dissipated += Law::release(pp, sk, rk, dissipatedRolling);
+    if constexpr (Law::hasHistory) dissipated += Law::release(pp, h, dissipatedRolling);
     return false;
   }
   const double d = std::sqrt(d2);
   ContactGeometry g;
   g.normal = r / d;
   g.overlap = sumR - d;
-  g.effectiveRadius = Law::adhesion ? reff : ri * rj / sumR;
+  g.effectiveRadius = Law::hasRange ? reff : ri * rj / sumR;
+  if constexpr (Law::needsMass) g.effectiveMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
   const Vec3 vrel = p.velocity[i] - p.velocity[j];
   g.overlapRate = -vrel.dot(g.normal);
   g.armI = ri - 0.5 * g.overlap;
@@ -96,7 +98,7 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
   if constexpr (Law::sliding)
     g.contactVelocity = vrel - (g.armI * p.angularVelocity[i] + g.armJ * p.angularVelocity[j]).cross(g.normal);
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
-  Law::respond(pp, g, dt, sk, rk, resp);
+  Law::respond(pp, g, dt, h, resp);
   dissipated += resp.dissipated;
   dissipatedRolling += resp.dissipatedRolling;
   noteOverlap(g.overlap, std::min(ri, rj), std::uint32_t(i), j, false, tally);
@@ -104,8 +106,8 @@ inline bool pairResponse(const ParticleStore& p, NeighbourList& nl, const PairPa
 }
 }  // namespace detail
 
-// Adds to particle j its shares of the crossing pairs (ascending), once the pair pass is done.
-template <class Law>
+// Adds to particle j its shares of the crossing pairs (ascending), once the pair pass is done (the
+// same for every law: a law without torques leaves zero torque shares).
 inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const PairPassScratch& scratch,
                               std::size_t j) {
   const std::uint32_t r0 = nl.crossingToStart[j], r1 = nl.crossingToStart[j + 1];
@@ -117,14 +119,14 @@ inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const P
     f += s.force;
     fnc += s.nonConservative;
     fd += s.damping;
-    if constexpr (Law::torques) t += s.torque;
-    if constexpr (Law::rolling) tr += s.rollingTorque;
+    t += s.torque;
+    tr += s.rollingTorque;
   }
   p.force[j] = f;
   p.nonConservativeForce[j] = fnc;
   p.dampingForce[j] = fd;
-  if constexpr (Law::torques) p.torque[j] = t;
-  if constexpr (Law::rolling) p.rollingTorque[j] = tr;
+  p.torque[j] = t;
+  p.rollingTorque[j] = tr;
 }
 
 // The pair pass, block by block in parallel. The forces on a particle are summed in one fixed
@@ -132,8 +134,9 @@ inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const P
 // block (ascending), its own pairs (partners ascending), then (after the walls) its shares of the
 // crossing pairs, added by addCrossingShares.
 template <class Law>
-void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box, double dt,
-                   Dissipation& dissipation, ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
+void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typename Law::History>& history,
+                   const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
+                   ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
   const std::size_t n = p.size(), ns = table.size(), blockSize = nl.blockSize();
   const PairParameters* pairs = table.pairData();
   sizeBuffer(scratch.shares, nl.crossingPairs());
@@ -149,7 +152,9 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
       for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
         const std::uint32_t j = nl.partner[k];
         ContactResponse resp;
-        const bool acts = detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, resp, di, dri, mine);
+        typename Law::History none;
+        typename Law::History& h = Law::hasHistory ? history[k] : none;
+        const bool acts = detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, h, resp, di, dri, mine);
         if (k < crossingStart) {  // the partner's sums belong to this thread
           if (!acts) continue;
           p.force[j] -= resp.force;
@@ -163,15 +168,17 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
             share.force.setZero();
             share.nonConservative.setZero();
             share.damping.setZero();
-            if constexpr (Law::torques) share.torque.setZero();
-            if constexpr (Law::rolling) share.rollingTorque.setZero();
+            share.torque.setZero();
+            share.rollingTorque.setZero();
             continue;
           }
           share.force = -resp.force;
           share.nonConservative = -resp.nonConservativeForce;
           share.damping = -resp.dampingForce;
           if constexpr (Law::torques) share.torque = resp.torqueJ;
+          else share.torque.setZero();
           if constexpr (Law::rolling) share.rollingTorque = -resp.rollingTorque;
+          else share.rollingTorque.setZero();
         }
         fi += resp.force;
         fnci += resp.nonConservativeForce;
@@ -196,58 +203,57 @@ void addPairForces(ParticleStore& p, NeighbourList& nl, const SpeciesTable& tabl
 template <class Law>
 double wallRange(const SpeciesTable& table, std::uint32_t wallSpecies, double largestRadius) {
   double range = 0.0;
-  if constexpr (Law::adhesion)
+  if constexpr (Law::hasRange)
     for (std::size_t a = 0; a < table.size(); ++a)
       range = std::max(range, Law::range(table.pair(a, wallSpecies), largestRadius));
   (void)table, (void)wallSpecies, (void)largestRadius;
   return range;
 }
 
-// Forces of one wall, in parallel chunks of slots: each chunk finds its contacts, takes the springs
+// Forces of one wall, in parallel chunks of slots: each chunk finds its contacts, takes the history
 // of its old contacts (sorted by slot, as are the candidates) and releases those that ended; the
 // chunks' lists, work and overlaps are then joined in slot order.
 template <class Law>
-void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, WallContacts& wc,
+void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex,
+                   WallContacts<typename Law::History>& wc,
                    const SpeciesTable& table, double dt, double largestRadius, Dissipation& dissipation,
                    ForceTally& tally, ThreadPool& pool) {
   const double searchRange = wallRange<Law>(table, wall.species, largestRadius);
-  const std::size_t n = p.size(), chunkSize = WallContacts::chunkSize, chunks = (n + chunkSize - 1) / chunkSize;
+  const std::size_t n = p.size(), chunkSize = WallContacts<typename Law::History>::chunkSize, chunks = (n + chunkSize - 1) / chunkSize;
   if (wc.chunks.size() < chunks) wc.chunks.resize(chunks);
   auto oldAt = [&](std::size_t slot) {
     return std::size_t(std::lower_bound(wc.particle.begin(), wc.particle.end(), slot) - wc.particle.begin());
   };
   pool.parallelFor(chunks, 1, [&](std::size_t firstChunk, std::size_t lastChunk, int) {
     for (std::size_t ch = firstChunk; ch < lastChunk; ++ch) {
-      WallContacts::Chunk& out = wc.chunks[ch];
+      auto& out = wc.chunks[ch];
       const std::size_t first = ch * chunkSize, last = std::min(n, first + chunkSize);
       out.candidates.clear();
       wall.findContacts(p, searchRange, first, last, out.candidates);
       out.particle.clear();
-      out.sliding.clear();
-      out.rolling.clear();
+      out.history.clear();
       out.tally = ForceTally();
       std::size_t old = oldAt(first);
       const std::size_t oldEnd = oldAt(last);
       auto releaseOld = [&](std::size_t k) {
         const std::uint32_t i = wc.particle[k];
-        dissipation.total[i] += Law::release(table.pair(p.species[i], wall.species),
-                                             Law::sliding ? &wc.sliding[k] : nullptr,
-                                             Law::rolling ? &wc.rolling[k] : nullptr, dissipation.rolling[i]);
+        if constexpr (Law::hasHistory)
+          dissipation.total[i] += Law::release(table.pair(p.species[i], wall.species), wc.history[k],
+                                               dissipation.rolling[i]);
       };
       for (const WallContactCandidate& c : out.candidates) {
         const std::uint32_t i = c.particle;
         const PairParameters& pp = table.pair(p.species[i], wall.species);
         if (c.overlap <= -Law::range(pp, p.radius[i])) continue;  // range 0 without adhesion
         for (; old < oldEnd && wc.particle[old] < i; ++old) releaseOld(old);
-        Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
+        typename Law::History h;
         if (old < oldEnd && wc.particle[old] == i) {
-          if constexpr (Law::sliding) sliding = wc.sliding[old];
-          if constexpr (Law::rolling) rolling = wc.rolling[old];
+          if constexpr (Law::hasHistory) h = wc.history[old];
           ++old;
         }
         const ContactGeometry g = detail::wallGeometry<Law>(p, c);
         ContactResponse resp;
-        Law::respond(pp, g, dt, &sliding, &rolling, resp);
+        Law::respond(pp, g, dt, h, resp);
         p.force[i] += resp.force;
         p.nonConservativeForce[i] += resp.nonConservativeForce;
         p.dampingForce[i] += resp.dampingForce;
@@ -262,8 +268,7 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
         out.tally.wallWork += (resp.force.dot(c.wallVelocity) - resp.torqueJ.dot(c.wallSpin)) * dt;
         detail::noteOverlap(g.overlap, p.radius[i], i, wallIndex, true, out.tally);
         out.particle.push_back(i);
-        if constexpr (Law::sliding) out.sliding.push_back(sliding);
-        if constexpr (Law::rolling) out.rolling.push_back(rolling);
+        if constexpr (Law::hasHistory) out.history.push_back(h);
       }
       for (; old < oldEnd; ++old) releaseOld(old);
     }
@@ -271,53 +276,52 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, 
   // the chunks' lists joined in slot order: offsets first, then the copies in parallel
   std::size_t total = 0;
   for (std::size_t ch = 0; ch < chunks; ++ch) {
-    WallContacts::Chunk& out = wc.chunks[ch];
+    auto& out = wc.chunks[ch];
     out.offset = total;
     total += out.particle.size();
     tally.wallWork += out.tally.wallWork;
     tally.merge(out.tally);
   }
   wc.particle.resize(total);
-  wc.sliding.resize(Law::sliding ? total : 0);
-  wc.rolling.resize(Law::rolling ? total : 0);
+  wc.history.resize(Law::hasHistory ? total : 0);
   pool.parallelFor(chunks, 1, [&](std::size_t firstChunk, std::size_t lastChunk, int) {
     for (std::size_t ch = firstChunk; ch < lastChunk; ++ch) {
-      const WallContacts::Chunk& out = wc.chunks[ch];
+      const auto& out = wc.chunks[ch];
       std::copy(out.particle.begin(), out.particle.end(), wc.particle.begin() + out.offset);
-      if constexpr (Law::sliding) std::copy(out.sliding.begin(), out.sliding.end(), wc.sliding.begin() + out.offset);
-      if constexpr (Law::rolling) std::copy(out.rolling.begin(), out.rolling.end(), wc.rolling.begin() + out.offset);
+      if constexpr (Law::hasHistory) std::copy(out.history.begin(), out.history.end(), wc.history.begin() + out.offset);
     }
   });
 }
 
-// Energy stored in all contacts now: normal springs, adhesion potentials, tangential springs.
+// Energy stored in all contacts now: normal springs, cohesion potentials, tangential springs.
 template <class Law>
-double storedContactEnergy(const ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table,
-                           const PeriodicBox& box, const std::vector<const Wall*>& walls,
-                           std::vector<WallContacts>& wallContacts, double largestRadius) {
+double storedContactEnergy(const ParticleStore& p, const NeighbourList& nl,
+                           const std::vector<typename Law::History>& history, const SpeciesTable& table,
+                           const PeriodicBox& box, const std::vector<std::unique_ptr<Wall>>& walls,
+                           const std::vector<WallContacts<typename Law::History>>& wallContacts,
+                           double largestRadius) {
   double e = 0.0;
-  const Vec3 zero = Vec3::Zero();
+  const typename Law::History none;
   for (std::size_t i = 0; i < std::min(p.size(), nl.listedSlots()); ++i)
     for (std::uint32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const std::uint32_t j = nl.partner[k];
       const PairParameters& pp = table.pair(p.species[i], p.species[j]);
       const double sumR = p.radius[i] + p.radius[j];
       const double overlap = sumR - (p.position[i] - p.position[j] - box.shift(nl.image[k])).norm();
-      e += Law::storedEnergy(pp, overlap, p.radius[i] * p.radius[j] / sumR,
-                             Law::sliding ? &nl.slidingSpring[k] : &zero, Law::rolling ? &nl.rollingSpring[k] : &zero);
+      e += Law::storedEnergy(pp, overlap, p.radius[i] * p.radius[j] / sumR, Law::hasHistory ? history[k] : none);
     }
   std::vector<WallContactCandidate> found;
   for (std::size_t w = 0; w < walls.size(); ++w) {
     found.clear();
     walls[w]->findContacts(p, wallRange<Law>(table, walls[w]->species, largestRadius), found);
-    const WallContacts& wc = wallContacts[w];
+    static const WallContacts<typename Law::History> noContacts;  // a wall added since the last force pass
+    const WallContacts<typename Law::History>& wc = w < wallContacts.size() ? wallContacts[w] : noContacts;
     std::size_t k = 0;
     for (const auto& c : found) {
       while (k < wc.particle.size() && wc.particle[k] < c.particle) ++k;
       const bool hasHistory = k < wc.particle.size() && wc.particle[k] == c.particle;
       e += Law::storedEnergy(table.pair(p.species[c.particle], walls[w]->species), c.overlap, p.radius[c.particle],
-                             Law::sliding && hasHistory ? &wc.sliding[k] : &zero,
-                             Law::rolling && hasHistory ? &wc.rolling[k] : &zero);
+                             Law::hasHistory && hasHistory ? wc.history[k] : none);
     }
   }
   return e;

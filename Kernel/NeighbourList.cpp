@@ -17,13 +17,6 @@ void release(Vectors&... v) {
 const char* axisName(int a) { return a == 0 ? "x" : (a == 1 ? "y" : "z"); }
 }  // namespace
 
-void NeighbourList::configure(bool slidingHistory, bool rollingHistory) {
-  sliding_ = slidingHistory;
-  rolling_ = rollingHistory;
-  if (!sliding_) slidingSpring.clear();
-  if (!rolling_) rollingSpring.clear();
-}
-
 bool NeighbourList::needsRebuild(const ParticleStore& p, std::size_t first, std::size_t last) const {
   if (reference_.size() != p.size()) return true;
   const double limit2 = 0.25 * skin_ * skin_;
@@ -42,20 +35,16 @@ std::size_t bytes(const std::vector<T>& v) {
 std::size_t NeighbourList::memoryBytes() const {
   std::size_t chunkBytes = 0;
   for (const Chunk& c : chunks_) chunkBytes += bytes(c.partner) + bytes(c.image);
-  return bytes(start) + bytes(partner) + bytes(image) + bytes(slidingSpring) + bytes(rollingSpring) +
-         bytes(crossingStart) + bytes(crossingBase) + bytes(crossingToStart) + bytes(crossingTo) + bytes(reference_) + bytes(cellStart_) + bytes(cellMembers_) +
-         bytes(cellOf_) + bytes(oldStart_) + bytes(oldPartner_) + bytes(oldSliding_) + bytes(oldRolling_) +
-         bytes(oldToNew_) + bytes(carriedStart_) +
-         bytes(carriedPartner_) + bytes(carriedOrder_) + bytes(carriedSliding_) + bytes(carriedRolling_) +
-         chunkBytes;
+  return bytes(start) + bytes(partner) + bytes(image) + bytes(carriedFrom) + bytes(crossingStart) +
+         bytes(crossingBase) + bytes(crossingToStart) + bytes(crossingTo) + bytes(reference_) + bytes(cellStart_) +
+         bytes(cellMembers_) + bytes(cellOf_) + bytes(oldStart_) + bytes(oldPartner_) + bytes(oldToNew_) +
+         bytes(carriedStart_) + bytes(carriedPartner_) + bytes(carriedOrder_) + bytes(carriedOrigin_) + chunkBytes;
 }
 
 void NeighbourList::writeState(RestartWriter& w) const {
   w.put(start);
   w.put(partner);
   w.put(image);
-  w.put(slidingSpring);
-  w.put(rollingSpring);
   w.put(reference_);
   w.put(std::uint64_t(builds_));
   w.put(cutoffMargin_);
@@ -65,13 +54,9 @@ void NeighbourList::readState(RestartReader& r) {
   r.get(start);
   r.get(partner);
   r.get(image);
-  r.get(slidingSpring);
-  r.get(rollingSpring);
   r.get(reference_);
   builds_ = r.getUint();
   cutoffMargin_ = r.getDouble();
-  if ((sliding_ && slidingSpring.size() != partner.size()) || (rolling_ && rollingSpring.size() != partner.size()))
-    throw std::runtime_error("restart file '" + r.path() + "': its contact history does not match the species");
   indexBlocks(start.empty() ? 0 : start.size() - 1);
 }
 
@@ -170,13 +155,12 @@ void NeighbourList::findPartners(const ParticleStore& p, const PeriodicBox& box,
 }
 
 void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double range,
-                          const std::vector<std::uint32_t>* newToOld, ThreadPool* pool) {
+                          const std::vector<std::uint32_t>* newToOld, ThreadPool* pool,
+                          const std::function<bool(std::uint32_t)>& hasHistory) {
   const std::size_t n = p.size();
   const std::size_t oldCount = start.empty() ? 0 : start.size() - 1;
   oldStart_.swap(start);
   oldPartner_.swap(partner);
-  oldSliding_.swap(slidingSpring);
-  oldRolling_.swap(rollingSpring);
 
   cutoffMargin_ = range + skin_;
   double maxRadius = 0.0;
@@ -218,16 +202,14 @@ void NeighbourList::build(const ParticleStore& p, const PeriodicBox& box, double
     std::copy(chunks_[c].image.begin(), chunks_[c].image.end(), image.begin() + chunkOffset[c]);
     for (std::size_t i = c * chunkSize; i < std::min(n, (c + 1) * chunkSize); ++i) start[i + 1] += chunkOffset[c];
   }
-  if (sliding_) slidingSpring.assign(partner.size(), Vec3::Zero());
-  if (rolling_) rollingSpring.assign(partner.size(), Vec3::Zero());
-  carryHistory(oldCount, newToOld, pool);
+  if (carriesHistory_) carriedFrom.assign(partner.size(), noHistory);
+  carryHistory(oldCount, newToOld, pool, hasHistory);
   indexBlocks(n);
   reference_ = p.position;
   ++builds_;
   // The previous list and the carry-over scratch are given back: between rebuilds the list costs
   // its own size only (a rebuild allocates them anew; no step without a rebuild allocates).
-  release(oldStart_, oldPartner_, oldToNew_, carriedStart_, carriedPartner_, carriedOrder_);
-  release(oldSliding_, oldRolling_, carriedSliding_, carriedRolling_);
+  release(oldStart_, oldPartner_, oldToNew_, carriedStart_, carriedPartner_, carriedOrder_, carriedOrigin_);
 }
 
 std::size_t NeighbourList::blockSizeFor(std::size_t particles) {
@@ -261,14 +243,13 @@ void NeighbourList::indexBlocks(std::size_t n) {
       crossingTo[fill[partner[k]]++] = c;
 }
 
-void NeighbourList::takeSprings(std::size_t i, const std::uint32_t* partners, const Vec3* sliding,
-                                const Vec3* rolling, std::uint32_t first, std::uint32_t last) {
+void NeighbourList::takeOrigins(std::size_t i, const std::uint32_t* partners, const std::uint32_t* origin,
+                                std::uint32_t first, std::uint32_t last) {
   std::uint32_t c = first;
   for (std::uint32_t k = start[i]; k < start[i + 1] && c < last; ++k) {
     while (c < last && partners[c] < partner[k]) ++c;
     if (c < last && partners[c] == partner[k]) {
-      if (sliding) slidingSpring[k] = sliding[c];
-      if (rolling) rollingSpring[k] = rolling[c];
+      carriedFrom[k] = origin ? origin[c] : c;
       ++c;
     }
   }
@@ -276,18 +257,16 @@ void NeighbourList::takeSprings(std::size_t i, const std::uint32_t* partners, co
 
 void NeighbourList::carryHistoryInPlace(ThreadPool* pool) {
   const std::size_t n = start.size() - 1;
-  const Vec3* sliding = sliding_ && oldSliding_.size() == oldPartner_.size() ? oldSliding_.data() : nullptr;
-  const Vec3* rolling = rolling_ && oldRolling_.size() == oldPartner_.size() ? oldRolling_.data() : nullptr;
   auto merge = [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t i = first; i < last; ++i)
-      takeSprings(i, oldPartner_.data(), sliding, rolling, oldStart_[i], oldStart_[i + 1]);
+    for (std::size_t i = first; i < last; ++i) takeOrigins(i, oldPartner_.data(), nullptr, oldStart_[i], oldStart_[i + 1]);
   };
   if (pool) pool->parallelFor(n, 1024, merge);
   else merge(0, n, 0);
 }
 
-void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld, ThreadPool* pool) {
-  if ((!sliding_ && !rolling_) || oldCount == 0 || oldPartner_.empty()) return;
+void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::uint32_t>* newToOld, ThreadPool* pool,
+                                 const std::function<bool(std::uint32_t)>& hasHistory) {
+  if (!carriesHistory_ || oldCount == 0 || oldPartner_.empty()) return;
   const std::size_t n = start.size() - 1;
   if (!newToOld && oldCount == n) {
     carryHistoryInPlace(pool);
@@ -300,11 +279,7 @@ void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::ui
   } else {
     for (std::size_t k = 0; k < std::min(oldCount, n); ++k) oldToNew_[k] = std::uint32_t(k);
   }
-  const bool hadSliding = oldSliding_.size() == oldPartner_.size();
-  const bool hadRolling = oldRolling_.size() == oldPartner_.size();
-  auto carries = [&](std::size_t k) {
-    return (hadSliding && !oldSliding_[k].isZero(0.0)) || (hadRolling && !oldRolling_[k].isZero(0.0));
-  };
+  auto carries = [&](std::uint32_t k) { return !hasHistory || hasHistory(k); };
   // bucket the surviving histories by their new lower slot
   carriedStart_.assign(n + 1, 0);
   for (std::size_t a = 0; a < oldCount; ++a)
@@ -316,19 +291,15 @@ void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::ui
   for (std::size_t i = 0; i < n; ++i) carriedStart_[i + 1] += carriedStart_[i];
   const std::size_t carried = carriedStart_[n];
   carriedPartner_.resize(carried);
-  carriedSliding_.resize(sliding_ ? carried : 0);
-  carriedRolling_.resize(rolling_ ? carried : 0);
+  carriedOrigin_.resize(carried);
   carriedOrder_.assign(carriedStart_.begin(), carriedStart_.end() - 1);
   for (std::size_t a = 0; a < oldCount; ++a)
     for (std::uint32_t k = oldStart_[a]; k < oldStart_[a + 1]; ++k) {
       const std::uint32_t na = oldToNew_[a], nb = oldToNew_[oldPartner_[k]];
       if (na == removed || nb == removed || !carries(k)) continue;
-      const bool flipped = na > nb;
       const std::uint32_t slot = carriedOrder_[std::min(na, nb)]++;
       carriedPartner_[slot] = std::max(na, nb);
-      // the normal reverses when i and j swap: the sliding spring changes sign, the rolling one not
-      if (sliding_) carriedSliding_[slot] = hadSliding ? (flipped ? Vec3(-oldSliding_[k]) : oldSliding_[k]) : Vec3::Zero();
-      if (rolling_) carriedRolling_[slot] = hadRolling ? oldRolling_[k] : Vec3::Zero();
+      carriedOrigin_[slot] = na > nb ? (k | swappedPartners) : k;  // i and j swapped: the normal reverses
     }
   // merge each bucket (sorted by partner) into the new list (sorted by partner)
   for (std::size_t i = 0; i < n; ++i) {
@@ -336,11 +307,9 @@ void NeighbourList::carryHistory(std::size_t oldCount, const std::vector<std::ui
     for (std::uint32_t a = b0 + 1; a < b1; ++a)
       for (std::uint32_t b = a; b > b0 && carriedPartner_[b - 1] > carriedPartner_[b]; --b) {
         std::swap(carriedPartner_[b - 1], carriedPartner_[b]);
-        if (sliding_) std::swap(carriedSliding_[b - 1], carriedSliding_[b]);
-        if (rolling_) std::swap(carriedRolling_[b - 1], carriedRolling_[b]);
+        std::swap(carriedOrigin_[b - 1], carriedOrigin_[b]);
       }
-    takeSprings(i, carriedPartner_.data(), sliding_ ? carriedSliding_.data() : nullptr,
-                rolling_ ? carriedRolling_.data() : nullptr, b0, b1);
+    takeOrigins(i, carriedPartner_.data(), carriedOrigin_.data(), b0, b1);
   }
 }
 

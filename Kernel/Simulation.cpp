@@ -20,7 +20,9 @@ namespace dpm {
 
 Simulation::Simulation(std::string driverName)
     : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_),
-      pairScratch_(std::make_unique<PairPassScratch>()) {}
+      pairScratch_(std::make_unique<PairPassScratch>()) {
+  lawChoice_.tangential = lawChoice_.rolling = lawChoice_.cohesion = "auto";
+}
 
 Simulation::~Simulation() {
   if (outputLock_ >= 0) ::close(outputLock_);  // releases the folder (the kernel does so at exit too)
@@ -52,6 +54,30 @@ void Simulation::addKernelOptions(Options& o) {
   o.add("restart", restartFile_, "resume from this restart file (written by the same driver and version, with "
         "the same physical options), writing on into --out");
   o.addSwitch("quiet", quiet_, "no progress line");
+  auto models = [](std::string names, bool automatic) {
+    std::vector<std::string> list;
+    if (automatic) list.push_back("auto");
+    for (std::size_t a = 0, b; a <= names.size(); a = b + 1) {
+      b = names.find('|', a);
+      if (b == std::string::npos) b = names.size();
+      list.push_back(names.substr(a, b - a));
+    }
+    return list;
+  };
+  o.add("normal", lawChoice_.normal, "normal force model: linear (spring-dashpot, --kn --eta-n) or hertz (Hertz "
+        "with the LIGGGHTS/EDEM dashpot, from Young's modulus, Poisson's ratio and restitution)",
+        models(NormalModels::names(), false));
+  o.add("tangential", lawChoice_.tangential, "sliding friction model (when mu_s > 0): linear spring-dashpot or "
+        "mindlin (no-slip Mindlin stiffness, with --normal hertz); auto: linear with linear, mindlin with hertz",
+        models(TangentialModels::names(), true));
+  o.add("rolling", lawChoice_.rolling, "rolling friction model (when mu_r > 0): spring (spring-dashpot, with "
+        "--normal linear) or cdt (constant directional torque); auto: spring with linear, cdt with hertz",
+        models(RollingModels::names(), true));
+  o.add("cohesion", lawChoice_.cohesion, "cohesion model (when the surface or cohesion energy > 0): linear (the "
+        "paper's reversible adhesion, with --normal linear) or sjkr (simplified JKR, with --normal hertz); auto: "
+        "linear with linear, sjkr with hertz", models(CohesionModels::names(), true));
+  o.add("impact-speed", impactSpeed_, "m/s", "impact speed at which the Hertz law's collision time (for "
+        "--time-step-ratio) and stable time step are taken", Range::above(0.0));
 }
 
 bool Simulation::configure(int argc, const char* const* argv) {
@@ -107,56 +133,6 @@ void Simulation::setRadiiForTimeStep(double smallest, double median, double larg
   radiiGiven_ = true;
 }
 
-void Simulation::resolveTimeStep() {
-  if (!radiiGiven_ && !particles_.empty()) {
-    std::vector<double> r = particles_.radius;
-    std::sort(r.begin(), r.end());
-    radiiForTimeStep_[0] = r.front();
-    radiiForTimeStep_[1] = r[r.size() / 2];
-    radiiForTimeStep_[2] = r.back();
-  }
-  const double rmin = radiiForTimeStep_[0], rmax = radiiForTimeStep_[2];
-  if (!(rmin > 0.0)) throw OptionError("option --time-step: the scene starts without particles, so set it");
-  double shortest = std::numeric_limits<double>::infinity(), stable = shortest;
-  for (std::size_t a = 0; a < species_.size(); ++a)
-    for (std::size_t b = 0; b < species_.size(); ++b) {
-      const SpeciesParameters& s = species_.mixed(a, b);
-      for (double rj : {rmin, 0.0}) {
-        const OscillatorProperties o = normalCollision(s, rmin, rj);
-        shortest = std::min(shortest, o.overdamped ? o.undampedHalfPeriod : o.collisionTime);
-      }
-      for (double rj : {rmin, rmax, 0.0}) stable = std::min(stable, stableTimeStep(s, rmin, rj));
-    }
-  const bool direct = timeStepOption_ > 0.0;
-  timeStep_ = direct ? timeStepOption_ : timeStepRatio_ * shortest;
-  // a step that is 0, subnormal, infinite or NaN (extreme stiffness, radius, density or collision
-  // time) would loop at t = 0 or end after no step at all
-  if (!(std::isfinite(timeStep_) && timeStep_ >= std::numeric_limits<double>::min() && std::isfinite(stable))) {
-    std::ostringstream msg;
-    msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step comes out as "
-        << timeStep_ << " s (shortest collision time " << shortest << " s, stability limit " << stable
-        << " s); the species' stiffness, density or collision time, or the particle radii, are out of any "
-           "usable range";
-    throw OptionError(msg.str());
-  }
-  if (timeMax_ / timeStep_ > 1e12) {
-    std::ostringstream msg;
-    msg << "option --time-max: " << timeMax_ << " s takes " << timeMax_ / timeStep_ << " steps of " << timeStep_
-        << " s; allowed: at most 1e12 steps";
-    throw OptionError(msg.str());
-  }
-  summary_.set("collision_time_shortest", shortest);
-  summary_.set("time_step_stability_limit", stable);
-  if (!(timeStep_ <= stable) && !force_) {
-    std::ostringstream msg;
-    msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step " << timeStep_
-        << " s exceeds the stability limit " << stable << " s of the smallest particles (ratio "
-        << stable / shortest << " of the shortest collision time " << shortest
-        << " s); choose a smaller step, or --force to run anyway";
-    throw OptionError(msg.str());
-  }
-}
-
 void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
   if (structureChanged_) particles_.shrinkToFit();  // particles were added: no growth slack kept
   box_.wrap(particles_);
@@ -170,26 +146,17 @@ void Simulation::rebuildNeighbours(const std::vector<std::uint32_t>* newToOld) {
     reorder(sorted);
     newToOld = &sorted;
   }
-  double range = 0.0;
-  if (adhesion_) {
-    double rmax = 0.0;
-    for (double r : particles_.radius) rmax = std::max(rmax, r);
-    range = adhesionRange(rmax);
-  }
-  neighbours_.build(particles_, box_, range, newToOld, pool_.get());
+  double rmax = 0.0;
+  for (double r : particles_.radius) rmax = std::max(rmax, r);
+  const double range = cohesionRange(rmax);
+  std::function<bool(std::uint32_t)> hasHistory;
+  if (engine_->keepsHistory()) hasHistory = [this](std::uint32_t k) { return engine_->pairHasHistory(k); };
+  neighbours_.build(particles_, box_, range, newToOld, pool_.get(), hasHistory);
+  engine_->carryPairHistory(neighbours_, pool_.get());
   updateLargestRadius();
   dissipation_.resize(particles_.size());
   knownParticles_ = particles_.size();
   structureChanged_ = false;
-}
-
-double Simulation::adhesionRange(double largestRadius) const {
-  double range = 0.0;
-  if (adhesion_)
-    for (std::size_t a = 0; a < species_.size(); ++a)
-      for (std::size_t b = 0; b < species_.size(); ++b)
-        range = std::max(range, ReversibleAdhesion::range(species_.pair(a, b), 0.5 * largestRadius));
-  return range;
 }
 
 void Simulation::checkPeriodicLengths() const {
@@ -197,7 +164,7 @@ void Simulation::checkPeriodicLengths() const {
   // decided by the options alone, so refused before any output
   double rmax = radiiForTimeStep_[2];
   for (double r : particles_.radius) rmax = std::max(rmax, r);
-  const double cutoff = 2.0 * rmax + adhesionRange(rmax) + neighbours_.skin();
+  const double cutoff = 2.0 * rmax + cohesionRange(rmax) + neighbours_.skin();
   for (int a = 0; a < 3; ++a)
     if (box_.periodic(a) && !(box_.length(a) >= 2.0 * cutoff)) {
       std::ostringstream msg;
@@ -227,23 +194,15 @@ void Simulation::initialForces() {
   });
   computeContactForces();
   addExternalForces();
-  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-    pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-      for (std::size_t i = first; i < last; ++i)
-        addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);
-    });
+  pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+    for (std::size_t i = first; i < last; ++i) addCrossingShares(particles_, neighbours_, *pairScratch_, i);
   });
 }
 
 void Simulation::computeContactForces() {
   ForceTally tally;  // this step's largest overlap
-  withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-    using Law = decltype(law);
-    addPairForces<Law>(particles_, neighbours_, species_, box_, timeStep_, dissipation_, tally, *pairScratch_, *pool_);
-    for (std::size_t w = 0; w < walls_.size(); ++w)
-      addWallForces<Law>(particles_, *walls_[w], std::uint32_t(w), wallContacts_[w], species_, timeStep_,
-                         largestRadius_, dissipation_, tally, *pool_);
-  });
+  engine_->addContactForces(particles_, neighbours_, species_, box_, walls_, timeStep_, largestRadius_, dissipation_,
+                            tally, *pairScratch_, *pool_);
   if (tally.maxOverlapRatio > maxOverlapLimit_) {
     std::ostringstream msg;
     msg << "at t = " << time_ << " s (step " << steps_ << ") particle " << particles_.id[tally.maxOverlapI]
@@ -318,17 +277,15 @@ void Simulation::firstHalfKickAndDrift() {
 
 void Simulation::secondHalfKick() {
   withExternalForces([&](auto external) {
-    withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-      pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-        for (std::size_t i = first; i < last; ++i) {
-          addCrossingShares<decltype(law)>(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
-          Vec3 v0;
-          if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
-          kick(i, 0.5 * timeStep_);
-          if constexpr (decltype(external)::value)
-            externalWork_[i] += 0.25 * timeStep_ * externalForce_[i].dot(v0 + particles_.velocity[i]);
-        }
-      });
+    pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
+      for (std::size_t i = first; i < last; ++i) {
+        addCrossingShares(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
+        Vec3 v0;
+        if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
+        kick(i, 0.5 * timeStep_);
+        if constexpr (decltype(external)::value)
+          externalWork_[i] += 0.25 * timeStep_ * externalForce_[i].dot(v0 + particles_.velocity[i]);
+      }
     });
   });
 }
@@ -363,17 +320,13 @@ std::size_t Simulation::memoryBytes() const {
   std::size_t total = particles_.memoryBytes() + neighbours_.memoryBytes() + bytes(dissipation_.total) + bytes(dissipation_.normal) +
                       bytes(dissipation_.rolling);
   total += bytes(pairScratch_->shares) + bytes(externalForce_) + bytes(externalWork_);
-  for (const WallContacts& wc : wallContacts_) {
-    total += bytes(wc.particle) + bytes(wc.sliding) + bytes(wc.rolling);
-    for (const WallContacts::Chunk& c : wc.chunks)
-      total += bytes(c.candidates) + bytes(c.particle) + bytes(c.sliding) + bytes(c.rolling);
-  }
+  if (engine_) total += engine_->memoryBytes();
   return total;
 }
 
 std::size_t Simulation::contactCount() const {
   std::size_t count = 0;
-  for (const WallContacts& wc : wallContacts_) count += wc.particle.size();
+  count += engine_ ? engine_->wallContactCount() : 0;
   for (std::size_t i = 0; i < std::min(particles_.size(), neighbours_.listedSlots()); ++i)
     for (std::uint32_t k = neighbours_.start[i]; k < neighbours_.start[i + 1]; ++k) {
       const std::uint32_t j = neighbours_.partner[k];
@@ -393,12 +346,7 @@ EnergyBudget Simulation::energy() const {
     e.rotational += 0.5 * p.inertia(i) * p.angularVelocity[i].squaredNorm();
     e.gravitational -= p.mass[i] * gravity_.dot(p.position[i]);
   }
-  std::vector<const Wall*> walls;
-  for (const auto& w : walls_) walls.push_back(w.get());
-  auto& wallContacts = const_cast<std::vector<WallContacts>&>(wallContacts_);
-  e.elastic = withContactLaw(sliding_, rolling_, adhesion_, [&](auto law) {
-    return storedContactEnergy<decltype(law)>(p, neighbours_, species_, box_, walls, wallContacts, largestRadius_);
-  });
+  e.elastic = engine_->storedEnergy(p, neighbours_, species_, box_, walls_, largestRadius_);
   e.dissipated = dissipation_.removed[0];
   e.dissipatedNormal = dissipation_.removed[1];
   e.dissipatedRolling = dissipation_.removed[2];
@@ -434,11 +382,9 @@ void Simulation::checkFinite() const {
 void Simulation::solve() {
   setupInitialConditions();
   if (species_.size() == 0) throw std::runtime_error("the driver added no species");
-  sliding_ = species_.usesSliding();
-  rolling_ = species_.usesRolling();
-  adhesion_ = species_.usesAdhesion();
+  chooseContactLaw();
   resolveTimeStep();
-  neighbours_.configure(sliding_, rolling_);
+  neighbours_.configure(engine_->keepsHistory());
   neighbours_.setSkin(skinRatio_ * 2.0 * radiiForTimeStep_[0]);
   checkPeriodicLengths();
   if (checkOnly_) {

@@ -22,7 +22,7 @@
 #include "Base/ParticleStore.h"
 #include "Boundaries/PeriodicBox.h"
 #include "Kernel/ThreadPool.h"
-#include "Kernel/WallContacts.h"
+#include "Kernel/ForceEngine.h"
 #include "IO/XdmfWriter.h"
 #include "Species/SpeciesTable.h"
 #include "Walls/Wall.h"
@@ -67,7 +67,6 @@ class Simulation {
   template <class W, class... Args>
   W& addWall(Args&&... args) {
     walls_.push_back(std::make_unique<W>(std::forward<Args>(args)...));
-    wallContacts_.emplace_back();
     return static_cast<W&>(*walls_.back());
   }
   const std::vector<std::unique_ptr<Wall>>& walls() const { return walls_; }
@@ -116,6 +115,7 @@ class Simulation {
   EnergyBudget energy() const;
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   const NeighbourList& neighbourList() const { return neighbours_; }
+  const ForceEngine& forceEngine() const { return *engine_; }  // from solve() on
   // Memory held by the particle, contact and buffer arrays.
   std::size_t memoryBytes() const;
   // Contacts now (pairs and wall contacts that touch or attract).
@@ -161,6 +161,8 @@ class Simulation {
   void writeRestart(const std::string& path) const;
   void readRestart(RestartReader& r);
   void finishOutput(const std::string& status);
+  void chooseContactLaw();  // the force engine, once the driver has added its species
+  void checkMaterials(const ContactLawChoice& choice) const;
   void resolveTimeStep();
   void prepareOutput();
   void claimOutputDirectory();
@@ -170,7 +172,7 @@ class Simulation {
   static constexpr std::size_t sortEveryBuilds = 10;
   static constexpr std::size_t sortMinimumParticles = 1000;  // smaller scenes fit in cache anyway
   void updateLargestRadius();
-  double adhesionRange(double largestRadius) const;  // the largest of any pair (0 without adhesion)
+  double cohesionRange(double largestRadius) const;  // the largest of any pair (0 without cohesion range)
   void checkPeriodicLengths() const;
   void resetForces(std::size_t i);  // gravity only, no torque
   // One step of velocity Verlet, in its named phases: the first half-kick with the old forces and
@@ -196,12 +198,13 @@ class Simulation {
   SpeciesTable species_;
   PeriodicBox box_;
   std::vector<std::unique_ptr<Wall>> walls_;
-  std::vector<WallContacts> wallContacts_;
   std::vector<std::unique_ptr<DeletionBoundary>> deletionBoundaries_;
   std::vector<std::unique_ptr<InsertionBoundary>> insertionBoundaries_;
   NeighbourList neighbours_;
   Vec3 gravity_ = Vec3(0.0, 0.0, -standardGravity);
-  bool sliding_ = false, rolling_ = false, adhesion_ = false;
+  ContactLawChoice lawChoice_;         // --normal, --tangential, --rolling, --cohesion
+  std::unique_ptr<ForceEngine> engine_;  // the law's forces and contact history, from solve() on
+  double impactSpeed_ = 1.0;            // --impact-speed: the Hertz collision time and time step refer to it
   bool structureChanged_ = true;
   double largestRadius_ = 0.0;  // of the particles at the last rebuild
 

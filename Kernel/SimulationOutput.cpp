@@ -133,20 +133,6 @@ void Simulation::progress(bool force) {
             << particleRate << " particle-steps/s), about " << left << " s left\n";
 }
 
-void Simulation::reportPairs(JsonObject& j) const {
-  const SpeciesParameters& s = species_[0];
-  const char* names[3] = {"smallest", "median", "largest"};
-  for (int k = 0; k < 3; ++k) {
-    const double r = radiiForTimeStep_[k];
-    const OscillatorProperties pair = normalCollision(s, r, r), wall = normalCollision(s, r, 0.0);
-    j.set(std::string("collision_time_") + names[k], pair.collisionTime);
-    j.set(std::string("restitution_") + names[k], pair.restitution);
-    j.set(std::string("collision_time_wall_") + names[k], wall.collisionTime);
-    j.set(std::string("restitution_wall_") + names[k], wall.restitution);
-    j.set(std::string("radius_") + names[k], r);
-  }
-}
-
 void Simulation::writeSummary(double wallSeconds, const std::string& stopReason) {
   JsonObject j;
   j.set("driver", driverName_);

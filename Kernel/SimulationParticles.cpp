@@ -20,7 +20,7 @@ void Simulation::reorder(const std::vector<std::uint32_t>& newToOld) {
     externalWorkOfRemoved_ = keepSlots(externalWork_, newToOld, externalWorkOfRemoved_);
   }
   particles_.permute(newToOld);
-  for (auto& wc : wallContacts_) wc.remap(oldToNew);
+  engine_->remapWallContacts(oldToNew);
 }
 
 namespace {

@@ -58,12 +58,7 @@ void Simulation::writeRestart(const std::string& path) const {
   w.put(externalForce_);
   w.put(externalWork_);
   neighbours_.writeState(w);
-  w.put(std::uint64_t(wallContacts_.size()));
-  for (const WallContacts& wc : wallContacts_) {
-    w.put(wc.particle);
-    w.put(wc.sliding);
-    w.put(wc.rolling);
-  }
+  engine_->writeState(w);
   w.put(std::uint64_t(deletionBoundaries_.size()));
   for (const auto& b : deletionBoundaries_) b->writeState(w);
   w.put(std::uint64_t(insertionBoundaries_.size()));
@@ -115,13 +110,7 @@ void Simulation::readRestart(RestartReader& r) {
   r.get(externalForce_);
   r.get(externalWork_);
   neighbours_.readState(r);
-  if (r.getUint() != wallContacts_.size())
-    throw std::runtime_error("restart file '" + r.path() + "': the scene has another number of walls");
-  for (WallContacts& wc : wallContacts_) {
-    r.get(wc.particle);
-    r.get(wc.sliding);
-    r.get(wc.rolling);
-  }
+  engine_->readState(r);
   if (r.getUint() != deletionBoundaries_.size())
     throw std::runtime_error("restart file '" + r.path() + "': the scene has another number of boundaries");
   for (auto& b : deletionBoundaries_) b->readState(r);

@@ -1,2 +1,2 @@
-add_library(dpm_species STATIC SpeciesParameters.cpp SpeciesTable.cpp)
+add_library(dpm_species STATIC PairParameters.cpp SpeciesParameters.cpp SpeciesTable.cpp HertzCollision.cpp)
 target_link_libraries(dpm_species PUBLIC dpm_base)

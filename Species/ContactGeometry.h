@@ -4,6 +4,14 @@
 
 namespace dpm {
 
+// The history of a model that keeps none, one type per slot (0 normal, 1 tangential, 2 rolling,
+// 3 cohesion) so that the empty histories of a composed law take no room.
+template <int Slot>
+struct NoHistory {
+  void swapPartners() {}
+  bool isZero() const { return true; }
+};
+
 struct ContactGeometry {
   Vec3 normal;            // unit vector from partner j (or the wall) to particle i
   double overlap;         // R_i + R_j - distance (> 0 when touching)
@@ -12,6 +20,7 @@ struct ContactGeometry {
   Vec3 relativeSpin;      // w_i - w_j
   double armI, armJ;      // centre to contact point (armJ = 0 against a wall)
   double effectiveRadius; // R_i R_j / (R_i + R_j), or R_i against a wall
+  double effectiveMass;   // m_i m_j / (m_i + m_j), or m_i against a wall (set when the law needs it)
 };
 
 // Energy bookkeeping: the work of the non-conservative part of the force (dashpots, friction) and
@@ -25,9 +34,9 @@ struct ContactResponse {
   Vec3 dampingForce = Vec3::Zero();          // its normal-dashpot part (the rest is sliding friction)
   Vec3 torqueI = Vec3::Zero();
   Vec3 torqueJ = Vec3::Zero();
-  Vec3 rollingTorque = Vec3::Zero();         // the rolling part of torqueI (j receives -rollingTorque)
+  Vec3 rollingTorque = Vec3::Zero();         // the rolling slot's part of torqueI (j receives -rollingTorque)
   double dissipated = 0.0;
-  double dissipatedRolling = 0.0;            // the rolling springs' part of `dissipated`
+  double dissipatedRolling = 0.0;            // the rolling slot's part of `dissipated`
 };
 
 }  // namespace dpm

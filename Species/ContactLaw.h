@@ -1,98 +1,115 @@
 #pragma once
-// A contact law composed at compile time from effect classes, e.g.
-// ContactLaw<LinearViscoelastic, SlidingFriction, RollingFriction, ReversibleAdhesion>.
-// Each instantiation has only the code, history and search range its effects need.
+// A contact law composed at compile time from one model per slot: normal, tangential, rolling and
+// cohesion, e.g. ContactLaw<LinearViscoelastic, SlidingFriction, RollingFriction, ReversibleAdhesion>.
+// Each instantiation has only the code, history and search range its models need; its History
+// is the combination of theirs.
+#include <cstring>
+#include <string>
 #include <type_traits>
 
-#include "Species/LinearViscoelastic.h"
-#include "Species/ReversibleAdhesion.h"
-#include "Species/RollingFriction.h"
-#include "Species/SlidingFriction.h"
+#include "Species/AbsentSlots.h"
+#include "Species/ContactGeometry.h"
+#include "Species/PairParameters.h"
 
 namespace dpm {
 
-template <class... Effects>
-struct ContactLaw {
-  template <class E>
-  static constexpr bool has = (std::is_same_v<E, Effects> || ...);
-  static_assert(has<LinearViscoelastic>, "a contact law needs the normal force LinearViscoelastic");
+namespace detail {
+constexpr bool sameName(const char* a, const char* b) {
+  while (*a && *a == *b) ++a, ++b;
+  return *a == *b;
+}
+template <class Model, class Normal>
+constexpr bool worksWith() {
+  return Model::requiresNormal == nullptr || sameName(Model::requiresNormal, Normal::name);
+}
+}  // namespace detail
 
-  static constexpr bool sliding = has<SlidingFriction>;
-  static constexpr bool rolling = has<RollingFriction>;
-  static constexpr bool adhesion = has<ReversibleAdhesion>;
+template <class Normal, class Tangential = NoSliding, class Rolling = NoRolling, class Cohesion = NoCohesion>
+struct ContactLaw {
+  using NormalModel = Normal;
+  using TangentialModel = Tangential;
+  using RollingModel = Rolling;
+  using CohesionModel = Cohesion;
+  // whether the models may be combined (each names the normal law its constants follow, if any)
+  static constexpr bool valid = detail::worksWith<Tangential, Normal>() && detail::worksWith<Rolling, Normal>() &&
+                                detail::worksWith<Cohesion, Normal>();
+
+  static constexpr bool sliding = Tangential::present;
+  static constexpr bool rolling = Rolling::present;
+  static constexpr bool adhesion = Cohesion::present;
   static constexpr bool torques = sliding || rolling;
+  static constexpr bool hasRange = Cohesion::hasRange;  // interacts beyond contact
+  static constexpr bool needsMass = Normal::needsMass || Tangential::needsMass || Rolling::needsMass;
+
+  struct History {
+    [[no_unique_address]] typename Normal::History normal;
+    [[no_unique_address]] typename Tangential::History tangential;
+    [[no_unique_address]] typename Rolling::History rolling;
+    [[no_unique_address]] typename Cohesion::History cohesion;
+    // the same contact seen from the other partner (i and j swapped, the normal reversed)
+    void swapPartners() {
+      normal.swapPartners();
+      tangential.swapPartners();
+      rolling.swapPartners();
+      cohesion.swapPartners();
+    }
+    bool isZero() const { return normal.isZero() && tangential.isZero() && rolling.isZero() && cohesion.isZero(); }
+  };
+  static constexpr bool hasHistory =
+      !(std::is_empty_v<typename Normal::History> && std::is_empty_v<typename Tangential::History> &&
+        std::is_empty_v<typename Rolling::History> && std::is_empty_v<typename Cohesion::History>);
+
+  static std::string describe() {
+    return std::string("normal ") + Normal::name + ", tangential " + Tangential::name + ", rolling " + Rolling::name +
+           ", cohesion " + Cohesion::name;
+  }
 
   // How far apart (as a negative overlap) a pair still interacts.
   static double range(const PairParameters& p, double effectiveRadius) {
-    if constexpr (adhesion) return ReversibleAdhesion::range(p, effectiveRadius);
+    if constexpr (hasRange) return Cohesion::range(p, effectiveRadius);
     else return 0.0;
   }
 
-  // Response of one interacting pair; the springs are those of this pair (unused ones may be null).
-  static void respond(const PairParameters& p, const ContactGeometry& g, double dt, Vec3* slidingSpring,
-                      Vec3* rollingSpring, ContactResponse& r) {
-    const double repulsive = LinearViscoelastic::repulsiveForce(p, g);
+  // Response of one interacting pair, with the history of this pair.
+  static void respond(const PairParameters& p, const ContactGeometry& g, double dt, History& h, ContactResponse& r) {
+    double damping = 0.0;
+    const double repulsive = Normal::repulsiveForce(p, g, h.normal, damping);
     double normalForce = repulsive;
-    if constexpr (adhesion) normalForce += ReversibleAdhesion::force(p, g.overlap, g.effectiveRadius);
+    if constexpr (adhesion) normalForce += Cohesion::force(p, g.overlap, g.effectiveRadius);
     r.force = normalForce * g.normal;
-    r.dampingForce = LinearViscoelastic::dampingForce(p, g) * g.normal;
+    r.dampingForce = damping * g.normal;
     r.nonConservativeForce = r.dampingForce;
-    if (g.overlap <= 0.0) {  // adhesion range only: no friction, the springs relax
-      r.dissipated += release(p, slidingSpring, rollingSpring, r.dissipatedRolling);
+    if (g.overlap <= 0.0) {  // cohesion range only: no friction, the springs relax
+      r.dissipated += release(p, h, r.dissipatedRolling);
       return;
     }
-    if constexpr (sliding) SlidingFriction::apply(p, g, repulsive, dt, *slidingSpring, r);
-    if constexpr (rolling) RollingFriction::apply(p, g, repulsive, dt, *rollingSpring, r);
+    if constexpr (sliding) Tangential::apply(p, g, repulsive, dt, h.tangential, r);
+    if constexpr (rolling) Rolling::apply(p, g, repulsive, dt, h.rolling, r);
   }
 
   // Drops the history of a pair that no longer interacts; returns the spring energy lost and adds
-  // the rolling spring's share of it to `rollingPart`.
-  static double release(const PairParameters& p, Vec3* slidingSpring, Vec3* rollingSpring, double& rollingPart) {
+  // the rolling slot's share of it to `rollingPart`.
+  static double release(const PairParameters& p, History& h, double& rollingPart) {
     double e = 0.0;
-    if constexpr (sliding) {
-      e += SlidingFriction::energy(p, *slidingSpring);
-      slidingSpring->setZero();
-    }
+    if constexpr (sliding) e += Tangential::energy(p, h.tangential);
     if constexpr (rolling) {
-      const double r = RollingFriction::energy(p, *rollingSpring);
+      const double r = Rolling::energy(p, h.rolling);
       e += r;
       rollingPart += r;
-      rollingSpring->setZero();
     }
-    (void)p, (void)slidingSpring, (void)rollingSpring, (void)rollingPart;
+    h = History();
+    (void)p, (void)rollingPart;
     return e;
   }
 
-  // Energy stored in one pair: normal spring, adhesion potential and tangential springs.
-  static double storedEnergy(const PairParameters& p, double overlap, double effectiveRadius,
-                             const Vec3* slidingSpring, const Vec3* rollingSpring) {
-    double e = LinearViscoelastic::elasticEnergy(p, overlap);
-    if constexpr (adhesion) e += ReversibleAdhesion::energy(p, overlap, effectiveRadius);
-    if constexpr (sliding) e += SlidingFriction::energy(p, *slidingSpring);
-    if constexpr (rolling) e += RollingFriction::energy(p, *rollingSpring);
-    (void)effectiveRadius, (void)slidingSpring, (void)rollingSpring;
+  // Energy stored in one pair: normal spring, cohesion potential and tangential springs.
+  static double storedEnergy(const PairParameters& p, double overlap, double effectiveRadius, const History& h) {
+    double e = Normal::elasticEnergy(p, overlap, effectiveRadius, h.normal);
+    if constexpr (adhesion) e += Cohesion::energy(p, overlap, effectiveRadius);
+    if constexpr (sliding) e += Tangential::energy(p, h.tangential);
+    if constexpr (rolling) e += Rolling::energy(p, h.rolling);
     return e;
   }
 };
-
-// Calls f(ContactLaw<...>{}) with the composition of the effects switched on. Normal force always.
-template <class F>
-decltype(auto) withContactLaw(bool sliding, bool rolling, bool adhesion, F&& f) {
-  using LV = LinearViscoelastic;
-  using SF = SlidingFriction;
-  using RF = RollingFriction;
-  using RA = ReversibleAdhesion;
-  const int code = (sliding ? 1 : 0) | (rolling ? 2 : 0) | (adhesion ? 4 : 0);
-  switch (code) {
-    case 0: return f(ContactLaw<LV>{});
-    case 1: return f(ContactLaw<LV, SF>{});
-    case 2: return f(ContactLaw<LV, RF>{});
-    case 3: return f(ContactLaw<LV, SF, RF>{});
-    case 4: return f(ContactLaw<LV, RA>{});
-    case 5: return f(ContactLaw<LV, SF, RA>{});
-    case 6: return f(ContactLaw<LV, RF, RA>{});
-    default: return f(ContactLaw<LV, SF, RF, RA>{});
-  }
-}
 
 }  // namespace dpm

@@ -1,12 +1,18 @@
 #pragma once
-// Linear reversible adhesion (paper, eq. 2): a constant pull f_max = 3/2 pi gamma R_eff while
-// overlapping, falling linearly with stiffness k_adh to zero at overlap -f_max/k_adh.
+// Cohesion slot, "linear": the paper's reversible adhesion (eq. 2), a constant pull
+// f_max = 3/2 pi gamma R_eff while overlapping, falling linearly with stiffness k_adh to zero at
+// overlap -f_max/k_adh.
 #include "Species/ContactGeometry.h"
 #include "Species/PairParameters.h"
 
 namespace dpm {
 
 struct ReversibleAdhesion {
+  static constexpr const char* name = "linear";
+  static constexpr const char* requiresNormal = "linear";  // k_adh follows k_n
+  static constexpr bool present = true, hasRange = true;
+  using History = NoHistory<3>;
+
   static double maximumForce(const PairParameters& p, double effectiveRadius) {
     return p.adhesionForcePerRadius * effectiveRadius;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Rolling friction: a virtual spring-dashpot force f_r driven by the rolling velocity
+// Rolling slot, "spring": a virtual spring-dashpot force f_r driven by the rolling velocity
 // 2 R_eff (w_i - w_j) x n, with yield |f_r| <= mu_r |f_n - f_adh|, giving the torque
 // M_r = 2 R_eff n x f_r on i and -M_r on j.
 // The arm is the effective diameter 2 R_eff, as in MercuryDPM, which produced the paper's results,
@@ -10,15 +10,23 @@
 namespace dpm {
 
 struct RollingFriction {
+  static constexpr const char* name = "spring";
+  static constexpr const char* requiresNormal = "linear";  // k_r and eta_r follow k_n and eta_n
+  static constexpr bool present = true, needsMass = false;
+  struct History {
+    Vec3 spring = Vec3::Zero();
+    void swapPartners() {}  // (w_i - w_j) x n is the same seen from j
+    bool isZero() const { return spring.isZero(0.0); }
+  };
   static double arm(double effectiveRadius) { return 2.0 * effectiveRadius; }
 
-  static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double dt,
-                    Vec3& spring, ContactResponse& r) {
+  static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double dt, History& h,
+                    ContactResponse& r) {
     const double a = arm(g.effectiveRadius);
     const Vec3 rollingVelocity = a * g.relativeSpin.cross(g.normal);
     double released = 0.0;
     const Vec3 f = TangentialSpring::advance(p.rollingStiffness, p.rollingDamping, p.rollingFriction, repulsiveForce,
-                                             g.normal, rollingVelocity, dt, spring, released);
+                                             g.normal, rollingVelocity, dt, h.spring, energy(p, h), released);
     r.dissipated += released;
     r.dissipatedRolling += released;
     const Vec3 torque = a * g.normal.cross(f);
@@ -26,8 +34,8 @@ struct RollingFriction {
     r.torqueJ -= torque;
     r.rollingTorque += torque;
   }
-  static double energy(const PairParameters& p, const Vec3& spring) {
-    return 0.5 * p.rollingStiffness * spring.squaredNorm();
+  static double energy(const PairParameters& p, const History& h) {
+    return 0.5 * p.rollingStiffness * h.spring.squaredNorm();
   }
 };
 

@@ -1,6 +1,6 @@
 #pragma once
-// Sliding friction: spring-dashpot on the tangential displacement of the contact points, with
-// Coulomb yield |f_s| <= mu_s |f_n - f_adh|. The force acts at the contact point, so it also
+// Tangential slot, "linear": spring-dashpot on the tangential displacement of the contact points,
+// with Coulomb yield |f_s| <= mu_s |f_n - f_adh|. The force acts at the contact point, so it also
 // produces a torque on both partners.
 #include "Species/PairParameters.h"
 #include "Species/TangentialSpring.h"
@@ -8,19 +8,32 @@
 namespace dpm {
 
 struct SlidingFriction {
-  static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double dt,
-                    Vec3& spring, ContactResponse& r) {
+  static constexpr const char* name = "linear";
+  static constexpr const char* requiresNormal = "linear";  // k_s and eta_s follow k_n and eta_n
+  static constexpr bool present = true, needsMass = false;
+  struct History {
+    Vec3 spring = Vec3::Zero();
+    void swapPartners() { spring = -spring; }  // the normal reverses with i and j
+    bool isZero() const { return spring.isZero(0.0); }
+  };
+
+  static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double dt, History& h,
+                    ContactResponse& r) {
     const Vec3 tangentialVelocity = g.contactVelocity - g.normal * g.normal.dot(g.contactVelocity);
     const Vec3 f = TangentialSpring::advance(p.slidingStiffness, p.slidingDamping, p.slidingFriction, repulsiveForce,
-                                             g.normal, tangentialVelocity, dt, spring, r.dissipated);
+                                             g.normal, tangentialVelocity, dt, h.spring, energy(p, h), r.dissipated);
+    addForce(g, f, r);
+  }
+  static double energy(const PairParameters& p, const History& h) {
+    return 0.5 * p.slidingStiffness * h.spring.squaredNorm();
+  }
+  // A tangential force f at the contact point: on i, and its torques on both partners.
+  static void addForce(const ContactGeometry& g, const Vec3& f, ContactResponse& r) {
     r.force += f;
     r.nonConservativeForce += f;
     const Vec3 nxf = g.normal.cross(f);
     r.torqueI -= g.armI * nxf;
     r.torqueJ -= g.armJ * nxf;
-  }
-  static double energy(const PairParameters& p, const Vec3& spring) {
-    return 0.5 * p.slidingStiffness * spring.squaredNorm();
   }
 };
 

@@ -19,6 +19,11 @@ struct SpeciesParameters {
   double rollingFriction = 0.0;      // mu_r
   double surfaceEnergy = 0.0;        // gamma, J/m^2
   double adhesionStiffness = 1.1;    // k_adh = 0.5 k_n, kg/s^2
+  // Hertz-Mindlin materials (used by --normal hertz, --tangential mindlin, --cohesion sjkr)
+  double youngsModulus = 0.0;        // E, Pa (+inf: a rigid body, e.g. a wall)
+  double poissonRatio = 0.25;        // nu
+  double restitution = 0.5;          // e of the Hertz dashpot (LIGGGHTS/EDEM form)
+  double cohesionEnergyDensity = 0.0;  // k_c of the simplified JKR, J/m^3
 
   // Sets k_n and eta_n; tangential and rolling constants follow the paper's 2/7 and 2/5 ratios,
   // k_adh follows 0.5 k_n.
@@ -29,7 +34,8 @@ struct SpeciesParameters {
 
   bool usesSliding() const { return slidingFriction > 0.0; }
   bool usesRolling() const { return rollingFriction > 0.0; }
-  bool usesAdhesion() const { return surfaceEnergy > 0.0; }
+  bool usesAdhesion() const { return surfaceEnergy > 0.0 || cohesionEnergyDensity > 0.0; }
+  double shearModulus() const { return youngsModulus / (2.0 * (1.0 + poissonRatio)); }
   // f_max = 3/2 pi gamma R_eff (JKR pull-off force), as a prefactor of R_eff.
   double adhesionForcePerRadius() const;
 };

@@ -17,6 +17,11 @@ SpeciesParameters mean(const SpeciesParameters& a, const SpeciesParameters& b) {
   m.rollingFriction = avg(a.rollingFriction, b.rollingFriction);
   m.surfaceEnergy = avg(a.surfaceEnergy, b.surfaceEnergy);
   m.adhesionStiffness = avg(a.adhesionStiffness, b.adhesionStiffness);
+  m.restitution = avg(a.restitution, b.restitution);
+  m.cohesionEnergyDensity = avg(a.cohesionEnergyDensity, b.cohesionEnergyDensity);
+  // the moduli are not mixed here: PairParameters takes E* and G* from both species
+  m.youngsModulus = a.youngsModulus;
+  m.poissonRatio = a.poissonRatio;
   return m;
 }
 }  // namespace
@@ -32,15 +37,17 @@ std::size_t SpeciesTable::add(const SpeciesParameters& s) {
   species_.swap(all);
   mixed_.swap(mixed);
   pairs_.resize(mixed_.size());
-  for (std::size_t k = 0; k < mixed_.size(); ++k) pairs_[k] = PairParameters::from(mixed_[k]);
+  for (std::size_t a = 0; a < size(); ++a)
+    for (std::size_t b = 0; b < size(); ++b)
+      pairs_[a * size() + b] = PairParameters::from(mixed_[a * size() + b], species_[a], species_[b]);
   return old;
 }
 
 void SpeciesTable::set(std::size_t a, std::size_t b, const SpeciesParameters& m) {
   mixed_[a * size() + b] = m;
   mixed_[b * size() + a] = m;
-  pairs_[a * size() + b] = PairParameters::from(m);
-  pairs_[b * size() + a] = PairParameters::from(m);
+  pairs_[a * size() + b] = PairParameters::from(m, species_[a], species_[b]);
+  pairs_[b * size() + a] = PairParameters::from(m, species_[b], species_[a]);
 }
 
 bool SpeciesTable::usesSliding() const {

@@ -9,7 +9,9 @@
 namespace dpm {
 
 // Species and their pairwise constants. Pair (a, b) defaults to species a's constants when a == b
-// and to the mean of both species' constants otherwise; set() overrides any pair.
+// and to the mean of both species' constants otherwise (friction, stiffness, damping, surface
+// energy, restitution, cohesion energy density); set() overrides any pair. The Hertz moduli are
+// never averaged: E* and G* of a pair always follow from both species' E and nu.
 class SpeciesTable {
  public:
   std::size_t add(const SpeciesParameters& s);

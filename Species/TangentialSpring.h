@@ -1,5 +1,5 @@
 #pragma once
-// The spring-dashpot with Coulomb yield shared by sliding and rolling friction: the spring is
+// The spring-dashpot with Coulomb yield shared by the tangential and rolling models: the spring is
 // carried in the tangent plane, stretched by the relative velocity, and truncated so that
 // |f| <= mu |f_n - f_adh| (Luding 2008).
 #include <cmath>
@@ -10,11 +10,10 @@ namespace dpm {
 
 struct TangentialSpring {
   // Advances `spring` by one step of relative (tangential) velocity `velocity`, returns the force
-  // and subtracts the change of the spring's stored energy from `dissipated` (the force's work is
-  // booked by the Kernel).
+  // and subtracts the change of the spring's stored energy (from `storedBefore`, what it held at
+  // the end of the last step) from `dissipated` (the force's work is booked by the Kernel).
   static Vec3 advance(double stiffness, double damping, double friction, double repulsiveForce, const Vec3& normal,
-                      const Vec3& velocity, double dt, Vec3& spring, double& dissipated) {
-    const double storedBefore = 0.5 * stiffness * spring.squaredNorm();
+                      const Vec3& velocity, double dt, Vec3& spring, double storedBefore, double& dissipated) {
     spring -= normal * normal.dot(spring);
     spring += velocity * dt;
     Vec3 f = -stiffness * spring - damping * velocity;

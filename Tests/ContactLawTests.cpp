@@ -1,4 +1,4 @@
-// Unit tests of the contact-law effect classes against closed forms: each effect is called directly
+// Unit tests of the paper's contact-law models against closed forms: each is called directly
 // through ContactLaw<...>::respond with a hand-made ContactGeometry, no Simulation involved.
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "Species/ContactLaw.h"
+#include "Species/ContactModels.h"
 #include "Species/PairParameters.h"
 #include "Species/SpeciesTable.h"
 #include "Species/SpeciesParameters.h"
@@ -18,6 +18,22 @@ using LV = LinearViscoelastic;
 using SF = SlidingFriction;
 using RF = RollingFriction;
 using RA = ReversibleAdhesion;
+
+// respond() with the sliding and rolling springs given apart (null: the law has none or they are 0).
+template <class Law>
+void respond(const PairParameters& p, const ContactGeometry& g, double dt, Vec3* sliding, Vec3* rolling,
+             ContactResponse& r) {
+  typename Law::History h;
+  if constexpr (Law::sliding) h.tangential.spring = sliding ? *sliding : Vec3::Zero();
+  if constexpr (Law::rolling) h.rolling.spring = rolling ? *rolling : Vec3::Zero();
+  Law::respond(p, g, dt, h, r);
+  if constexpr (Law::sliding) if (sliding) *sliding = h.tangential.spring;
+  if constexpr (Law::rolling) if (rolling) *rolling = h.rolling.spring;
+}
+template <class Law>
+double storedEnergy(const PairParameters& p, double overlap, double reff) {
+  return Law::storedEnergy(p, overlap, reff, typename Law::History());
+}
 
 // Table 1 constants (k_n = 2.2, eta_n = 3.3e-6 and the 2/7, 2/5, 1/2 ratios) with the given effects.
 PairParameters pairWith(double muS, double muR, double gamma) {
@@ -47,7 +63,7 @@ TEST(LinearViscoelastic, ForceIsSpringPlusDashpotWithoutTensionCutoff) {
   for (double rate : {0.0, 0.01, -0.01, -0.5}) {  // -0.5: the dashpot outweighs the spring (tension)
     const ContactGeometry g = touching(n, 1e-7, rate, 1e-5);
     ContactResponse r;
-    ContactLaw<LV>::respond(p, g, 1e-7, nullptr, nullptr, r);
+    respond<ContactLaw<LV>>(p, g, 1e-7, nullptr, nullptr, r);
     const double expected = 2.2 * 1e-7 + 3.3e-6 * rate;
     EXPECT_NEAR(r.force.dot(n), expected, 1e-14 * std::abs(expected) + 1e-30) << "rate " << rate;
     EXPECT_NEAR((r.force - r.force.dot(n) * n).norm(), 0.0, 1e-14 * std::abs(expected));
@@ -58,9 +74,9 @@ TEST(LinearViscoelastic, ForceIsSpringPlusDashpotWithoutTensionCutoff) {
   }
   // not touching: no force at all, whatever the approach speed
   ContactResponse r;
-  ContactLaw<LV>::respond(p, touching(n, -1e-9, 0.3, 1e-5), 1e-7, nullptr, nullptr, r);
+  respond<ContactLaw<LV>>(p, touching(n, -1e-9, 0.3, 1e-5), 1e-7, nullptr, nullptr, r);
   EXPECT_EQ(r.force.norm(), 0.0);
-  EXPECT_NEAR(LV::elasticEnergy(p, 2e-7), 0.5 * 2.2 * 4e-14, 1e-15 * 4.4e-14);
+  EXPECT_NEAR(LV::elasticEnergy(p, 2e-7, 1e-5, LV::History()), 0.5 * 2.2 * 4e-14, 1e-15 * 4.4e-14);
 }
 
 // Drives the sliding spring at constant tangential velocity until it yields.
@@ -71,7 +87,7 @@ TEST(SlidingFriction, SaturatesAtCoulombLimitOfRepulsiveForce) {
   g.contactVelocity = Vec3(v, 0, 5e-4);  // the normal part must be ignored
   Vec3 spring = Vec3::Zero();
   ContactResponse first;
-  ContactLaw<LV, SF>::respond(p, g, dt, &spring, nullptr, first);
+  respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, first);
   // below the yield: f_t = -(k_s v dt + eta_s v) along the motion
   const double elastic = (p.slidingStiffness * v * dt + p.slidingDamping * v);
   EXPECT_NEAR(first.force.x(), -elastic, 1e-12 * elastic);
@@ -82,7 +98,7 @@ TEST(SlidingFriction, SaturatesAtCoulombLimitOfRepulsiveForce) {
   int steps = 1;
   for (; steps < 10000; ++steps) {
     r = ContactResponse();
-    ContactLaw<LV, SF>::respond(p, g, dt, &spring, nullptr, r);
+    respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
     const Vec3 ft = r.force - r.force.dot(g.normal) * g.normal;
     ASSERT_LE(ft.norm(), 0.3 * fn * (1 + 1e-12));
     if (ft.norm() >= 0.3 * fn * (1 - 1e-12)) break;
@@ -110,7 +126,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   ContactResponse r;
   for (int k = 0; k < 5000; ++k) {
     r = ContactResponse();
-    ContactLaw<LV, SF>::respond(p, g, dt, &spring, nullptr, r);
+    respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   }
   // yielding: the spring energy stays, so the contact itself releases nothing; the friction force
   // is the non-conservative force whose work -f.v dt the Kernel books as dissipated
@@ -121,7 +137,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   // stopping: the spring alone holds exactly the yield force, and nothing is dissipated
   g.contactVelocity.setZero();
   r = ContactResponse();
-  ContactLaw<LV, SF>::respond(p, g, dt, &spring, nullptr, r);
+  respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   const Vec3 ft = r.force - r.force.dot(g.normal) * g.normal;
   EXPECT_NEAR(ft.norm(), yield, 1e-12 * yield);
   EXPECT_NEAR(ft.normalized().dot(Vec3(-1, 0, 0)), 1.0, 1e-12);
@@ -129,7 +145,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   // reversing: elastic unloading, the force drops by k_s v dt
   g.contactVelocity = Vec3(-v, 0, 0);
   r = ContactResponse();
-  ContactLaw<LV, SF>::respond(p, g, dt, &spring, nullptr, r);
+  respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   EXPECT_NEAR((r.force - r.force.dot(g.normal) * g.normal).norm(), yield - p.slidingStiffness * v * dt,
               1e-12 * yield);
 }
@@ -143,7 +159,7 @@ TEST(RollingFriction, TorqueOpposesRelativeSpinAndSaturatesAtEffectiveDiameterAr
   const Vec3 rollingSpin = g.relativeSpin - g.relativeSpin.dot(n) * n;
   Vec3 spring = Vec3::Zero();
   ContactResponse r;
-  ContactLaw<LV, RF>::respond(p, g, dt, nullptr, &spring, r);
+  respond<ContactLaw<LV, NoSliding, RF>>(p, g, dt, nullptr, &spring, r);
   // first step, below the yield: f_r = -(k_r + eta_r / dt) 2 R_eff (w x n) dt
   const Vec3 vr = 2.0 * reff * g.relativeSpin.cross(n);
   const Vec3 fr = -(p.rollingStiffness * dt + p.rollingDamping) * vr;
@@ -151,7 +167,7 @@ TEST(RollingFriction, TorqueOpposesRelativeSpinAndSaturatesAtEffectiveDiameterAr
   double maxTorque = 0.0;
   for (int k = 0; k < 20000; ++k) {
     r = ContactResponse();
-    ContactLaw<LV, RF>::respond(p, g, dt, nullptr, &spring, r);
+    respond<ContactLaw<LV, NoSliding, RF>>(p, g, dt, nullptr, &spring, r);
     maxTorque = std::max(maxTorque, r.torqueI.norm());
   }
   const double limit = 2.0 * reff * 0.05 * fn;
@@ -190,14 +206,13 @@ TEST(ReversibleAdhesion, EnergyDerivativeIsTheForce) {
     EXPECT_NEAR(derivative, RA::force(p, x, reff), 1e-7 * fmax) << "overlap / range = " << s;
   }
   // the normal spring too, through the composed law's stored energy
-  const Vec3 zero = Vec3::Zero();
-  using Law = ContactLaw<LV, RA>;
+  using Law = ContactLaw<LV, NoSliding, NoRolling, RA>;
   for (double x : {-0.5 * range, 0.3 * range, 20.0 * range}) {
     const double h = 1e-4 * range;
     const double derivative =
-        (Law::storedEnergy(p, x + h, reff, &zero, &zero) - Law::storedEnergy(p, x - h, reff, &zero, &zero)) / (2 * h);
+        (storedEnergy<Law>(p, x + h, reff) - storedEnergy<Law>(p, x - h, reff)) / (2 * h);
     ContactResponse r;
-    Law::respond(p, touching(Vec3::UnitX(), x, 0.0, reff), 1e-7, nullptr, nullptr, r);
+    respond<Law>(p, touching(Vec3::UnitX(), x, 0.0, reff), 1e-7, nullptr, nullptr, r);
     EXPECT_NEAR(derivative, r.force.x(), 1e-7 * std::max(fmax, std::abs(r.force.x()))) << x / range;
   }
 }
@@ -213,7 +228,7 @@ TEST(ReversibleAdhesion, FrictionYieldUsesRepulsivePartAndRangeReleasesSprings) 
   ContactResponse r;
   for (int k = 0; k < 20000; ++k) {
     r = ContactResponse();
-    Law::respond(p, g, dt, &sliding, &rolling, r);
+    respond<Law>(p, g, dt, &sliding, &rolling, r);
   }
   const double repulsive = 2.2 * 1e-8 + 3.3e-6 * 1e-3;
   EXPECT_NEAR(r.force.z(), repulsive - fmax, 1e-12 * fmax);
@@ -221,11 +236,11 @@ TEST(ReversibleAdhesion, FrictionYieldUsesRepulsivePartAndRangeReleasesSprings) 
   const Vec3 slidingTorque = -g.armI * g.normal.cross(Vec3(r.force.x(), r.force.y(), 0));
   EXPECT_NEAR((r.torqueI - slidingTorque).norm(), 2 * reff * 0.1 * repulsive, 1e-12 * reff * repulsive);
   // within the adhesion range: adhesion only, and the springs are released into dissipation
-  const double stored = SF::energy(p, sliding) + RF::energy(p, rolling);
+  const double stored = SF::energy(p, SF::History{sliding}) + RF::energy(p, RF::History{rolling});
   ASSERT_GT(stored, 0.0);
   g.overlap = -0.5 * range;
   r = ContactResponse();
-  Law::respond(p, g, dt, &sliding, &rolling, r);
+  respond<Law>(p, g, dt, &sliding, &rolling, r);
   EXPECT_NEAR((r.force - Vec3(0, 0, -0.5 * fmax)).norm(), 0.0, 1e-12 * fmax);
   EXPECT_EQ(r.torqueI.norm(), 0.0);
   EXPECT_EQ(sliding.norm() + rolling.norm(), 0.0);

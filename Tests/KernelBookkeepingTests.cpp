@@ -7,7 +7,9 @@
 #include <iostream>
 #include <vector>
 
+#include "Kernel/ContactForceEngine.h"
 #include "Kernel/NeighbourList.h"
+#include "Species/ContactModels.h"
 #include "Tests/TestScene.h"
 
 namespace dpm {
@@ -240,8 +242,7 @@ PairState stuckPair(double start, const std::string& name) {
   st.overlap = r1 + r2 - st.separation.norm();
   for (int k = 0; k < 2; ++k) st.velocity[k] = p.velocity[k], st.spin[k] = p.angularVelocity[k];
   st.wrapped = p.position[0].x() < start && p.position[1].x() < start;
-  const NeighbourList& nl = s.neighbourList();
-  st.springNorm = nl.slidingSpring.empty() ? 0.0 : nl.slidingSpring[0].norm();
+  st.springNorm = s.neighbourList().pairs() == 0 ? 0.0 : s.forceEngine().pairHistoryNorm(0);
   return st;
 }
 
@@ -282,7 +283,7 @@ TEST(NeighbourList, RebuildIsNeededOnlyAfterHalfTheSkin) {
   p.add(Vec3(0, 2 * r + 1.1 * skin, 0), Vec3::Zero(), r, test::density, 0);  // beyond it
   PeriodicBox box;
   NeighbourList nl;
-  nl.configure(false, false);
+  nl.configure(false);
   nl.setSkin(skin);
   EXPECT_TRUE(nl.needsRebuild(p));  // never built
   nl.build(p, box, 0.5 * skin);    // an adhesion range widens the list
@@ -313,44 +314,51 @@ TEST(NeighbourList, SpringsSurvivePermutationAndRemovalWithSlidingSignFlip) {
   p.add(Vec3(r, std::sqrt(3.0) * r, 0), Vec3::Zero(), r, test::density, 0);
   PeriodicBox box;
   NeighbourList nl;
-  nl.configure(true, true);
+  nl.configure(true);
   nl.setSkin(2e-6);
-  nl.build(p, box, 0.0);
+  ContactForceEngine<ContactLaw<LinearViscoelastic, SlidingFriction, RollingFriction>> engine(0);
+  auto build = [&](const std::vector<std::uint32_t>* newToOld) {
+    nl.build(p, box, 0.0, newToOld, nullptr, [&](std::uint32_t k) { return engine.pairHasHistory(k); });
+    engine.carryPairHistory(nl, nullptr);
+  };
+  auto sliding = [&](int k) -> Vec3& { return engine.pairHistory()[std::size_t(k)].tangential.spring; };
+  auto rolling = [&](int k) -> Vec3& { return engine.pairHistory()[std::size_t(k)].rolling.spring; };
+  build(nullptr);
   ASSERT_EQ(nl.pairs(), 3u);
   const Vec3 s01(1, 2, 3), s02(4, 5, 6), s12(7, 8, 9), r01(-1, 0, 1), r02(-2, 0, 2), r12(-3, 0, 3);
-  nl.slidingSpring[pairIndex(nl, 0, 1)] = s01, nl.rollingSpring[pairIndex(nl, 0, 1)] = r01;
-  nl.slidingSpring[pairIndex(nl, 0, 2)] = s02, nl.rollingSpring[pairIndex(nl, 0, 2)] = r02;
-  nl.slidingSpring[pairIndex(nl, 1, 2)] = s12, nl.rollingSpring[pairIndex(nl, 1, 2)] = r12;
-  nl.build(p, box, 0.0);  // a plain rebuild keeps everything
-  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 1, 2)], s12);
-  EXPECT_EQ(nl.rollingSpring[pairIndex(nl, 0, 2)], r02);
+  sliding(pairIndex(nl, 0, 1)) = s01, rolling(pairIndex(nl, 0, 1)) = r01;
+  sliding(pairIndex(nl, 0, 2)) = s02, rolling(pairIndex(nl, 0, 2)) = r02;
+  sliding(pairIndex(nl, 1, 2)) = s12, rolling(pairIndex(nl, 1, 2)) = r12;
+  build(nullptr);  // a plain rebuild keeps everything
+  EXPECT_EQ(sliding(pairIndex(nl, 1, 2)), s12);
+  EXPECT_EQ(rolling(pairIndex(nl, 0, 2)), r02);
   // new slots 0, 1, 2 hold old 2, 0, 1: old (0,1) -> (1,2) kept; old (0,2) -> (0,1) and old (1,2)
   // -> (0,2) swap i and j, so their sliding springs change sign and their rolling springs do not
   const std::vector<std::uint32_t> order{2, 0, 1};
   p.permute(order);
-  nl.build(p, box, 0.0, &order);
+  build(&order);
   ASSERT_EQ(nl.pairs(), 3u);
-  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 1, 2)], s01);
-  EXPECT_EQ(nl.rollingSpring[pairIndex(nl, 1, 2)], r01);
-  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 0, 1)], Vec3(-s02));
-  EXPECT_EQ(nl.rollingSpring[pairIndex(nl, 0, 1)], r02);
-  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 0, 2)], Vec3(-s12));
-  EXPECT_EQ(nl.rollingSpring[pairIndex(nl, 0, 2)], r12);
+  EXPECT_EQ(sliding(pairIndex(nl, 1, 2)), s01);
+  EXPECT_EQ(rolling(pairIndex(nl, 1, 2)), r01);
+  EXPECT_EQ(sliding(pairIndex(nl, 0, 1)), Vec3(-s02));
+  EXPECT_EQ(rolling(pairIndex(nl, 0, 1)), r02);
+  EXPECT_EQ(sliding(pairIndex(nl, 0, 2)), Vec3(-s12));
+  EXPECT_EQ(rolling(pairIndex(nl, 0, 2)), r12);
   // removing the particle in slot 1 (old 0) keeps the pair of old 2 and old 1, now (0, 1)
   const std::vector<std::uint32_t> kept{0, 2};
   p.permute(kept);
-  nl.build(p, box, 0.0, &kept);
+  build(&kept);
   ASSERT_EQ(nl.pairs(), 1u);
-  EXPECT_EQ(nl.slidingSpring[0], Vec3(-s12));
-  EXPECT_EQ(nl.rollingSpring[0], r12);
+  EXPECT_EQ(sliding(0), Vec3(-s12));
+  EXPECT_EQ(rolling(0), r12);
   // a pair that leaves the list loses its history
   p.position[1].x() += 10 * r;
-  nl.build(p, box, 0.0);
+  build(nullptr);
   p.position[1].x() -= 10 * r;
-  nl.build(p, box, 0.0);
+  build(nullptr);
   ASSERT_EQ(nl.pairs(), 1u);
-  EXPECT_EQ(nl.slidingSpring[0], Vec3::Zero());
-  EXPECT_EQ(nl.rollingSpring[0], Vec3::Zero());
+  EXPECT_EQ(sliding(0), Vec3::Zero());
+  EXPECT_EQ(rolling(0), Vec3::Zero());
 }
 
 TEST(NeighbourList, RemovalAfterAnInsertionKeepsTheSurvivorsHistory) {
@@ -360,20 +368,26 @@ TEST(NeighbourList, RemovalAfterAnInsertionKeepsTheSurvivorsHistory) {
   p.add(Vec3(1.99 * r, 0, 0), Vec3::Zero(), r, test::density, 0);
   PeriodicBox box;
   NeighbourList nl;
-  nl.configure(true, false);
+  nl.configure(true);
   nl.setSkin(skin);
-  nl.build(p, box, 0.0);
+  ContactForceEngine<ContactLaw<LinearViscoelastic, SlidingFriction>> engine(0);
+  auto build = [&](const std::vector<std::uint32_t>* newToOld) {
+    nl.build(p, box, 0.0, newToOld, nullptr, [&](std::uint32_t k) { return engine.pairHasHistory(k); });
+    engine.carryPairHistory(nl, nullptr);
+  };
+  auto sliding = [&](int k) -> Vec3& { return engine.pairHistory()[std::size_t(k)].tangential.spring; };
+  build(nullptr);
   ASSERT_EQ(nl.pairs(), 1u);
-  nl.slidingSpring[0] = Vec3(1, 2, 3);
+  sliding(0) = Vec3(1, 2, 3);
   // two particles added since that build; the first of them is removed before the next build
   p.add(Vec3(0, 0, 50 * r), Vec3::Zero(), r, test::density, 0);
   p.add(Vec3(0, 1.99 * r, 0), Vec3::Zero(), r, test::density, 0);  // touches slot 0
   const std::vector<std::uint32_t> kept{0, 1, 3};
   p.permute(kept);
-  nl.build(p, box, 0.0, &kept);
+  build(&kept);
   ASSERT_EQ(nl.pairs(), 2u);
-  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 0, 1)], Vec3(1, 2, 3));
-  EXPECT_EQ(nl.slidingSpring[pairIndex(nl, 0, 2)], Vec3::Zero());
+  EXPECT_EQ(sliding(pairIndex(nl, 0, 1)), Vec3(1, 2, 3));
+  EXPECT_EQ(sliding(pairIndex(nl, 0, 2)), Vec3::Zero());
   EXPECT_EQ(nl.listedSlots(), 3u);
 }
 
@@ -412,7 +426,7 @@ RemovalRun removal(bool withC, const std::string& name) {
     const NeighbourList& nl = sc.neighbourList();
     const std::uint32_t b = withC ? 2 : 1;
     const int k = pairIndex(nl, 0, b);
-    out.springBefore = k < 0 ? 0.0 : nl.slidingSpring[k].norm() + nl.rollingSpring[k].norm();
+    out.springBefore = k < 0 ? 0.0 : sc.forceEngine().pairHistoryNorm(std::size_t(k));
     if (!withC) return;
     sc.removeParticles({1});
     const EnergyBudget after = sc.energy();

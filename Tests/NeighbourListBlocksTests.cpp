@@ -26,7 +26,7 @@ TEST(NeighbourListBlocks, ParallelBuildEqualsSerialBuild) {
   box.setPeriodic(0, 0.0, side);
   NeighbourList serial, parallel;
   for (NeighbourList* nl : {&serial, &parallel}) {
-    nl->configure(true, true);
+    nl->configure(true);
     nl->setSkin(4e-6);
   }
   ThreadPool pool(2);
@@ -44,7 +44,7 @@ TEST(NeighbourListBlocks, CrossingPairsAreIndexedOnceInOrder) {
   const ParticleStore p = randomCloud(3000, side, 5);
   PeriodicBox box;
   NeighbourList nl;
-  nl.configure(false, false);
+  nl.configure(false);
   nl.setSkin(4e-6);
   nl.build(p, box, 0.0);
   const std::size_t n = p.size(), b = nl.blockSize();

@@ -85,7 +85,7 @@ TEST(ThreadDeterminism, OneTwoAndThreeThreadsGiveIdenticalResults) {
   EXPECT_GT(one.builds, 1u);  // the list was rebuilt, so histories were carried over
   EXPECT_GT(one.blocks, 2u);  // the parts the threads share out
   EXPECT_GT(one.crossingPairs, 100u);
-  EXPECT_GT(one.x.size(), WallContacts::chunkSize);
+  EXPECT_GT(one.x.size(), WallContacts<NoHistory<0>>::chunkSize);
   EXPECT_GT(one.e.dissipated, 0.0);
   EXPECT_GT(one.maxOverlap, 0.0);
   expectIdentical(one, two);

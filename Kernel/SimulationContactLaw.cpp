@@ -1,0 +1,129 @@
+// The contact law of a run: its choice from the options and the species, and what follows from
+// it (the time step, the collision figures of the summary, the cohesion range of the search).
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "Kernel/Simulation.h"
+
+namespace dpm {
+
+namespace {
+std::string modelOption(const std::string& value) { return value == "auto" ? std::string() : value; }
+}  // namespace
+
+void Simulation::chooseContactLaw() {
+  ContactLawChoice choice = lawChoice_;
+  choice.tangential = modelOption(choice.tangential);
+  choice.rolling = modelOption(choice.rolling);
+  choice.cohesion = modelOption(choice.cohesion);
+  choice.usesSliding = species_.usesSliding();
+  choice.usesRolling = species_.usesRolling();
+  choice.usesCohesion = species_.usesAdhesion();
+  try {
+    engine_ = makeForceEngine(choice, walls_.size());
+  } catch (const std::invalid_argument& e) {
+    throw OptionError(e.what());
+  }
+  checkMaterials(choice);
+  summary_.set("contact_law", engine_->describe());
+}
+
+void Simulation::checkMaterials(const ContactLawChoice& choice) const {
+  for (std::size_t a = 0; a < species_.size(); ++a) {
+    const SpeciesParameters& s = species_[a];
+    auto refuse = [&](const std::string& option, const std::string& why) {
+      std::ostringstream msg;
+      msg << "option --" << option << ": " << why << " (species " << a << ")";
+      throw OptionError(msg.str());
+    };
+    if (choice.normal == "hertz") {
+      if (!(s.youngsModulus > 0.0)) refuse("youngs-modulus", "--normal hertz needs Young's modulus > 0 Pa (inf: rigid)");
+      if (!(s.poissonRatio > -1.0 && s.poissonRatio < 0.5)) refuse("poisson-ratio", "allowed: -1 < nu < 0.5");
+      if (!(s.restitution > 0.0 && s.restitution <= 1.0)) refuse("restitution", "--normal hertz needs 0 < e <= 1");
+    }
+    if (s.surfaceEnergy > 0.0 && s.cohesionEnergyDensity > 0.0)
+      refuse("cohesion-energy-density", "give either a surface energy (the linear adhesion) or a cohesion energy "
+             "density (the simplified JKR), not both");
+    if (s.cohesionEnergyDensity > 0.0 && choice.normal != "hertz")
+      refuse("cohesion-energy-density", "the simplified JKR needs --normal hertz; with --normal linear use the "
+             "surface energy");
+    if (s.surfaceEnergy > 0.0 && choice.normal == "hertz")
+      refuse("surface-energy", "the linear adhesion needs --normal linear; with --normal hertz use "
+             "--cohesion-energy-density");
+  }
+}
+
+double Simulation::cohesionRange(double largestRadius) const {
+  return engine_->largestRange(species_, largestRadius);
+}
+
+void Simulation::resolveTimeStep() {
+  if (!radiiGiven_ && !particles_.empty()) {
+    std::vector<double> r = particles_.radius;
+    std::sort(r.begin(), r.end());
+    radiiForTimeStep_[0] = r.front();
+    radiiForTimeStep_[1] = r[r.size() / 2];
+    radiiForTimeStep_[2] = r.back();
+  }
+  const double rmin = radiiForTimeStep_[0], rmax = radiiForTimeStep_[2];
+  if (!(rmin > 0.0)) throw OptionError("option --time-step: the scene starts without particles, so set it");
+  double shortest = std::numeric_limits<double>::infinity(), stable = shortest;
+  for (std::size_t a = 0; a < species_.size(); ++a)
+    for (std::size_t b = 0; b < species_.size(); ++b) {
+      const SpeciesParameters& s = species_.mixed(a, b);
+      const PairParameters& pair = species_.pair(a, b);
+      for (double rj : {rmin, 0.0}) {
+        const OscillatorProperties o = engine_->collision(s, pair, rmin, rj, impactSpeed_);
+        shortest = std::min(shortest, o.overdamped ? o.undampedHalfPeriod : o.collisionTime);
+      }
+      for (double rj : {rmin, rmax, 0.0})
+        stable = std::min(stable, engine_->collision(s, pair, rmin, rj, impactSpeed_).stableTimeStep);
+    }
+  const bool direct = timeStepOption_ > 0.0;
+  timeStep_ = direct ? timeStepOption_ : timeStepRatio_ * shortest;
+  // a step that is 0, subnormal, infinite or NaN (extreme stiffness, radius, density or collision
+  // time) would loop at t = 0 or end after no step at all
+  if (!(std::isfinite(timeStep_) && timeStep_ >= std::numeric_limits<double>::min() && std::isfinite(stable))) {
+    std::ostringstream msg;
+    msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step comes out as "
+        << timeStep_ << " s (shortest collision time " << shortest << " s, stability limit " << stable
+        << " s); the species' stiffness, density or collision time, or the particle radii, are out of any "
+           "usable range";
+    throw OptionError(msg.str());
+  }
+  if (timeMax_ / timeStep_ > 1e12) {
+    std::ostringstream msg;
+    msg << "option --time-max: " << timeMax_ << " s takes " << timeMax_ / timeStep_ << " steps of " << timeStep_
+        << " s; allowed: at most 1e12 steps";
+    throw OptionError(msg.str());
+  }
+  summary_.set("collision_time_shortest", shortest);
+  summary_.set("time_step_stability_limit", stable);
+  if (!(timeStep_ <= stable) && !force_) {
+    std::ostringstream msg;
+    msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step " << timeStep_
+        << " s exceeds the stability limit " << stable << " s of the smallest particles (ratio "
+        << stable / shortest << " of the shortest collision time " << shortest
+        << " s); choose a smaller step, or --force to run anyway";
+    throw OptionError(msg.str());
+  }
+}
+
+void Simulation::reportPairs(JsonObject& j) const {
+  const SpeciesParameters& s = species_[0];
+  const char* names[3] = {"smallest", "median", "largest"};
+  for (int k = 0; k < 3; ++k) {
+    const double r = radiiForTimeStep_[k];
+    const OscillatorProperties pair = engine_->collision(s, species_.pair(0, 0), r, r, impactSpeed_),
+                               wall = engine_->collision(s, species_.pair(0, 0), r, 0.0, impactSpeed_);
+    j.set(std::string("collision_time_") + names[k], pair.collisionTime);
+    j.set(std::string("restitution_") + names[k], pair.restitution);
+    j.set(std::string("collision_time_wall_") + names[k], wall.collisionTime);
+    j.set(std::string("restitution_wall_") + names[k], wall.restitution);
+    j.set(std::string("radius_") + names[k], r);
+  }
+}
+
+}  // namespace dpm

@@ -1,0 +1,36 @@
+#pragma once
+// Normal slot, "hertz": Hertz's elastic force with the dashpot of LIGGGHTS and EDEM (Tsuji's
+// form), f = 4/3 E* sqrt(R*) delta^1.5 + 2 sqrt(5/6) (-beta) sqrt(S_n m*) d(delta)/dt,
+// S_n = 2 E* sqrt(R* delta), beta = ln e / sqrt(ln^2 e + pi^2). No tension cut-off, as for the
+// linear law. The restitution this gives differs a little from the e put in and does not depend
+// on speed; hertzRestitution() integrates it (reported per pair).
+#include <cmath>
+
+#include "Species/ContactGeometry.h"
+#include "Species/HertzCollision.h"
+#include "Species/PairParameters.h"
+
+namespace dpm {
+
+struct HertzViscoelastic {
+  static constexpr const char* name = "hertz";
+  static constexpr bool needsMass = true;
+  using History = NoHistory<0>;
+  static double repulsiveForce(const PairParameters& p, const ContactGeometry& g, History&, double& damping) {
+    if (!(g.overlap > 0.0)) return 0.0;
+    const double a = std::sqrt(g.effectiveRadius * g.overlap);  // radius of the contact area
+    const double stiffness = 2.0 * p.effectiveModulus * a;      // S_n, the tangent stiffness
+    damping = p.hertzDampingFactor * std::sqrt(stiffness * g.effectiveMass) * g.overlapRate;
+    return (2.0 / 3.0) * stiffness * g.overlap + damping;
+  }
+  static double elasticEnergy(const PairParameters& p, double overlap, double effectiveRadius, const History&) {
+    return overlap > 0.0 ? (8.0 / 15.0) * p.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5)
+                         : 0.0;
+  }
+  static OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters& p, double radiusI,
+                                        double radiusJ, double speed) {
+    return hertzCollision(p, mixed.density, radiusI, radiusJ, speed);
+  }
+};
+
+}  // namespace dpm

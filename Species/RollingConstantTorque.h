@@ -1,0 +1,33 @@
+#pragma once
+// Rolling slot, "cdt": the constant directional torque of EDEM and LIGGGHTS ("type A",
+// rolling_friction cdt; Ai et al. 2011): M_r = -mu_r |f_n| R* w_r / |w_r| on i, -M_r on j, with
+// w_r the rolling part of w_i - w_j (its twist about n removed). No history and no stored
+// energy: all its work is dissipated. Like the originals it has no rest state: at a standstill the
+// torque reverses every step, which leaves a jitter of the spin of about M_r dt / I.
+#include <cmath>
+
+#include "Species/ContactGeometry.h"
+#include "Species/PairParameters.h"
+
+namespace dpm {
+
+struct RollingConstantTorque {
+  static constexpr const char* name = "cdt";
+  static constexpr const char* requiresNormal = nullptr;  // any normal law
+  static constexpr bool present = true, needsMass = false;
+  using History = NoHistory<2>;
+
+  static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double /*dt*/,
+                    History&, ContactResponse& r) {
+    const Vec3 rolling = g.relativeSpin - g.normal * g.normal.dot(g.relativeSpin);
+    const double speed = rolling.norm();
+    if (!(speed > 0.0)) return;
+    const Vec3 torque = (-p.rollingFriction * std::abs(repulsiveForce) * g.effectiveRadius / speed) * rolling;
+    r.torqueI += torque;
+    r.torqueJ -= torque;
+    r.rollingTorque += torque;
+  }
+  static double energy(const PairParameters&, const History&) { return 0.0; }
+};
+
+}  // namespace dpm
