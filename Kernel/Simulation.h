@@ -116,6 +116,12 @@ class Simulation {
   double maxOverlapRatio() const { return maxOverlapRatio_; }
   const NeighbourList& neighbourList() const { return neighbours_; }
   const ForceEngine& forceEngine() const { return *engine_; }  // from solve() on
+  // --normal: the normal force model the species must be made for ("linear" or "hertz")
+  const std::string& normalModel() const { return lawChoice_.normal; }
+  // The impact speed the Hertz collision time and time step refer to, unless --impact-speed is given.
+  void setImpactSpeed(double speed) {
+    if (!options().given("impact-speed")) impactSpeed_ = speed;
+  }
   // Memory held by the particle, contact and buffer arrays.
   std::size_t memoryBytes() const;
   // Contacts now (pairs and wall contacts that touch or attract).

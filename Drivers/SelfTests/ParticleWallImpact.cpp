@@ -1,5 +1,8 @@
 // One sphere hits the flat wall z = 0 at --speed, --angle degrees from the normal, with --spin
-// about y (positive: rolls forward, +x, without slip when spin = speed/radius).
+// about y (positive: rolls forward, +x, without slip when spin = speed/radius). With --normal hertz
+// the wall has its own material (--wall-youngs-modulus, rigid by default; --wall-poisson-ratio).
+#include <limits>
+
 #include "Drivers/SelfTests/CollisionRecorder.h"
 #include "Kernel/SpeciesOptions.h"
 #include "Kernel/Simulation.h"
@@ -19,13 +22,26 @@ class ParticleWallImpact : public Simulation {
     o.add("angle", angle_, "deg", "impact angle from the wall normal", {0.0, 90.0, false, true});
     o.add("spin", spin_, "rad/s", "angular velocity about y before impact", {});
     o.add("gravity", gravity_, "m/s^2", "gravity towards the wall", Range::atLeast(0.0));
+    o.add("wall-youngs-modulus", wallModulus_, "Pa", "Young's modulus of the wall (--normal hertz); 0: rigid",
+          Range::atLeast(0.0));
+    o.add("wall-poisson-ratio", wallPoisson_, "-", "Poisson's ratio of the wall (--normal hertz); -1: the "
+          "particle's", {-1.0, 0.5, false, true});
   }
 
   void setupInitialConditions() override {
-    const SpeciesParameters s = species_.make(sphereMass(radius_, species_.density));
+    const SpeciesParameters s = species_.make(sphereMass(radius_, species_.density), normalModel());
     species().add(s);
+    std::uint32_t wallSpecies = 0;
+    if (normalModel() == "hertz") {  // the wall's own material; everything else as the particle's
+      SpeciesParameters wall = s;
+      wall.youngsModulus = wallModulus_ > 0.0 ? wallModulus_ : std::numeric_limits<double>::infinity();
+      if (wallPoisson_ > -1.0) wall.poissonRatio = wallPoisson_;
+      wallSpecies = std::uint32_t(species().add(wall));
+      species().set(0, wallSpecies, s);
+    }
+    setImpactSpeed(speed_);
     setGravity(Vec3(0, 0, -gravity_));
-    addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
+    addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero()).species = wallSpecies;
     const double range = s.usesAdhesion() ? s.adhesionForcePerRadius() * radius_ / s.adhesionStiffness : 0.0;
     const double a = angle_ * M_PI / 180.0;
     particles().add(Vec3(0, 0, radius_ + range + 0.01 * radius_), speed_ * Vec3(std::sin(a), 0, -std::cos(a)), radius_,
@@ -43,6 +59,7 @@ class ParticleWallImpact : public Simulation {
  private:
   SpeciesOptions species_;
   double radius_ = 18.5e-6, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, gravity_ = 0.0;
+  double wallModulus_ = 0.0, wallPoisson_ = -1.0;
   std::unique_ptr<CollisionRecorder> recorder_;
 };
 

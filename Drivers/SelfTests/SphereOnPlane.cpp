@@ -24,7 +24,7 @@ class SphereOnPlane : public Simulation {
   }
 
   void setupInitialConditions() override {
-    const SpeciesParameters s = species_.make(sphereMass(radius_, species_.density));
+    const SpeciesParameters s = species_.make(sphereMass(radius_, species_.density), normalModel());
     species().add(s);
     const double a = incline_ * M_PI / 180.0, g = standardGravity;
     setGravity(Vec3(g * std::sin(a), 0, -g * std::cos(a)));
