@@ -27,6 +27,14 @@ void SpreadingParameters::addOptions(Options& o) {
   o.add("adhesion-stiffness-ratio", adhesionStiffnessRatio, "-", "k_adh / k_n (Table 1: 0.5)", Range::above(0.0));
   o.add("mu-s", muS, "-", "sliding friction coefficient (Table 2: 0.05 .. 0.5)", Range::between(0.0, 10.0));
   o.add("mu-r", muR, "-", "rolling friction coefficient (Table 2: 0.005 .. 0.4)", Range::between(0.0, 10.0));
+  o.add("tool-mu-s", toolMuS, "-", "sliding friction coefficient of the powder against the tool (blade, "
+        "roller); default: --mu-s", Range::between(0.0, 10.0));
+  o.add("tool-mu-r", toolMuR, "-", "rolling friction coefficient of the powder against the tool; default: --mu-r",
+        Range::between(0.0, 10.0));
+  o.add("substrate-mu-s", substrateMuS, "-", "sliding friction coefficient of the powder against the substrate "
+        "(base plate); default: --mu-s", Range::between(0.0, 10.0));
+  o.add("substrate-mu-r", substrateMuR, "-", "rolling friction coefficient of the powder against the substrate; "
+        "default: --mu-r", Range::between(0.0, 10.0));
   o.add("bond-number", bondNumber, "-", "Bo_50 = 9 gamma / (4 rho D50^2 g) (Table 2: 0, 4, 15); "
         "sets the surface energy", Range::between(0.0, 1e4));
   o.add("surface-energy", surfaceEnergy, "J/m^2", "surface energy gamma (instead of --bond-number)",
@@ -71,6 +79,11 @@ void SpreadingParameters::finalise(const Options& o) {
     for (const auto& [name, target] : paper)
       if (!o.given(name)) *target.first = target.second;
   }
+  // the wall friction follows the powder's unless given (so the run records what it used)
+  if (!o.given("tool-mu-s")) toolMuS = muS;
+  if (!o.given("tool-mu-r")) toolMuR = muR;
+  if (!o.given("substrate-mu-s")) substrateMuS = muS;
+  if (!o.given("substrate-mu-r")) substrateMuR = muR;
   if (o.given("bond-number") && o.given("surface-energy"))
     throw OptionError("options --bond-number and --surface-energy: give one of them, not both");
   if (o.given("bond-number") || bondNumber > 0.0) surfaceEnergy = surfaceEnergyFromBondNumber(bondNumber);
@@ -115,6 +128,20 @@ SpeciesParameters SpreadingParameters::species() const {
   s.slidingFriction = muS;
   s.rollingFriction = muR;
   s.surfaceEnergy = surfaceEnergy;
+  return s;
+}
+
+SpeciesParameters SpreadingParameters::toolSpecies() const {
+  SpeciesParameters s = species();
+  s.slidingFriction = toolMuS;
+  s.rollingFriction = toolMuR;
+  return s;
+}
+
+SpeciesParameters SpreadingParameters::substrateSpecies() const {
+  SpeciesParameters s = species();
+  s.slidingFriction = substrateMuS;
+  s.rollingFriction = substrateMuR;
   return s;
 }
 

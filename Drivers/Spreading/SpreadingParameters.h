@@ -15,6 +15,8 @@ struct SpreadingParameters {
   // material (Table 1) and the study's factors (Table 2)
   double density = 4430.0, kn = 2.2, etaN = 3.3e-6, adhesionStiffnessRatio = 0.5;
   double muS = 0.5, muR = 0.1, bondNumber = 0.0, surfaceEnergy = 0.0;
+  // the powder's friction against the tool and against the substrate (default: muS, muR)
+  double toolMuS = 0.5, toolMuR = 0.1, substrateMuS = 0.5, substrateMuR = 0.1;
   double d10 = 24e-6, d50 = 37e-6, d90 = 56e-6, dMin = 12e-6, dMax = 79e-6;
   // process
   double toolSpeed = 0.1, gap = 100e-6;
@@ -32,7 +34,11 @@ struct SpreadingParameters {
   void addOptions(Options& o);
   // Applies the preset to every option the user did not set; checks the options against each other.
   void finalise(const Options& o);
+  // The powder's species, and its constants against the tool and the substrate: the same but for
+  // the sliding and rolling friction coefficients (--tool-mu-s, ...; the powder's by default).
   SpeciesParameters species() const;
+  SpeciesParameters toolSpecies() const;
+  SpeciesParameters substrateSpecies() const;
   // Bo_50 = 9 gamma / (4 rho D50^2 g)
   double surfaceEnergyFromBondNumber(double bo) const { return bo * 4.0 * density * d50 * d50 * standardGravity / 9.0; }
 };

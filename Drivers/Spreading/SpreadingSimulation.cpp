@@ -32,15 +32,23 @@ void SpreadingSimulation::setupInitialConditions() {
   scene_.finalise(options());
   const SpreadingParameters& s = scene_;
   psd_ = std::make_unique<ParticleSizeDistribution>(s.d10, s.d50, s.d90, s.dMin, s.dMax);
-  species().add(s.species());
+  // Species 0 is the powder; the tool's and the substrate's walls have species of their own, and
+  // the pairs (powder, tool) and (powder, substrate) are set explicitly: the powder's constants
+  // with the --tool-mu-* and --substrate-mu-* friction (by default the powder's own, so these
+  // pairs then hold exactly the powder's constants). No particle has species 1 or 2.
+  const std::uint32_t powder = std::uint32_t(species().add(s.species()));
+  const std::uint32_t tool = std::uint32_t(species().add(s.toolSpecies()));
+  const std::uint32_t substrate = std::uint32_t(species().add(s.substrateSpecies()));
+  species().set(powder, tool, s.toolSpecies());
+  species().set(powder, substrate, s.substrateSpecies());
   setRadiiForTimeStep(0.5 * s.dMin, 0.5 * s.d50, 0.5 * s.dMax);
   periodicBox().setPeriodic(1, 0.0, s.width);
-  addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
+  addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero()).species = substrate;
   deletion_ = &addDeletionBoundary(Vec3(1, 0, 0), Vec3(s.length, 0, 0));
   const double height = s.powderVolume / ((s.heapXMax - s.heapXMin) * s.width * s.insertionPacking);
   const FillResult r = RandomFill::fill(particles(), periodicBox(), *psd_, Vec3(s.heapXMin, 0, 0),
                                                     Vec3(s.heapXMax, s.width, height), s.powderVolume, s.density,
-                                                    0, random());
+                                                    powder, random());
   inserted_ = r.inserted;
   insertedMass_ = r.mass;
   insertedVolume_ = r.volume;
@@ -48,7 +56,9 @@ void SpreadingSimulation::setupInitialConditions() {
   insertedDiameters_.reserve(particles().size());
   for (double radius : particles().radius) insertedDiameters_.push_back(2.0 * radius);
   fallTime_ = std::sqrt(2.0 * insertionHeight_ / -gravity().z());
+  const std::size_t firstToolWall = walls().size();
   addTool();
+  for (std::size_t w = firstToolWall; w < walls().size(); ++w) walls()[w]->species = tool;  // every wall of the tool
 }
 
 double SpreadingSimulation::rmsSpeed() const {
