@@ -45,6 +45,18 @@ target_link_libraries(CoarseGrainingTests PRIVATE dpm_analysis)
 dpm_add_unit_test(LayerUniformityTests LayerUniformityTests.cpp)
 target_link_libraries(LayerUniformityTests PRIVATE dpm_analysis)
 
+# The powder's friction against the tool and the substrate (--tool-mu-*, --substrate-mu-*): the pair
+# constants of the real drivers (unit test), and short blade runs (Tests/wall_friction_test.py):
+# explicit values equal to the powder's give a bit-identical run, other values another one, and
+# friction on a wall alone switches the friction law on (about 12 s and 8 s).
+dpm_add_unit_test(SpreadingFrictionTests SpreadingFrictionTests.cpp)
+target_link_libraries(SpreadingFrictionTests PRIVATE dpm_spreading)
+foreach(case same-or-different frictionless-powder)
+  add_test(NAME wallfriction.${case}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/wall_friction_test.py $<TARGET_FILE:BladeSpreading>
+                   ${CMAKE_CURRENT_BINARY_DIR}/wallfriction ${case})
+endforeach()
+
 # Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped.
 add_test(NAME restart.RollerSpreadingKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:RollerSpreading>

@@ -34,6 +34,11 @@ def main():
     out = os.path.join(out_dir, "refused")
     expect_refusal(blade, out, ["--mu-s", "-0.1"], "--mu-s", "0 <= mu-s <= 10")
     expect_refusal(blade, out, ["--mu-r", "-1"], "--mu-r", "0 <= mu-r")
+    # the powder's friction against the tool and the substrate: the same range as --mu-s, --mu-r
+    expect_refusal(blade, out, ["--tool-mu-s", "-0.1"], "--tool-mu-s", "0 <= tool-mu-s <= 10")
+    expect_refusal(roller, out, ["--tool-mu-r", "10.5"], "--tool-mu-r", "0 <= tool-mu-r <= 10")
+    expect_refusal(blade, out, ["--substrate-mu-s", "nan"], "--substrate-mu-s", "0 <= substrate-mu-s <= 10")
+    expect_refusal(roller, out, ["--substrate-mu-r", "-1"], "--substrate-mu-r", "0 <= substrate-mu-r <= 10")
     expect_refusal(blade, out, ["--gap", "0"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--gap", "-1e-4"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--d10", "40e-6"], "--d10", "d10 < d50")
@@ -51,6 +56,10 @@ def main():
     with open(unknown, "w") as f:
         f.write("mu-s = 0.2\nspeed-of-light = 3e8\n")
     expect_refusal(blade, out, ["--config", unknown], "--config", "speed-of-light")
+    wall_friction = os.path.join(out_dir, "wall_friction.ini")
+    with open(wall_friction, "w") as f:
+        f.write("mu-s = 0.2\ntool-mu-s = 20\n")
+    expect_refusal(blade, out, ["--config", wall_friction], "--tool-mu-s", "0 <= tool-mu-s <= 10")
     # values inside their ranges that cannot work together: refused before any output
     expect_refusal(blade, out, ["--width", "0.161e-3"], "--skin-ratio", "periodic length along y")
     expect_refusal(blade, out, ["--insertion-packing", "1e-9"], "--insertion-packing", "allowed: at most")
@@ -108,6 +117,7 @@ def main():
         f.write(data[:-100] + bytes(100))
     expect_refusal(roller, out, TINY + ["--restart", damaged], "--restart", "damaged")
     expect_refusal(roller, out, TINY + ["--mu-s", "0.3", "--restart", restart], "--restart", "--mu-s")
+    expect_refusal(roller, out, TINY + ["--tool-mu-s", "0.3", "--restart", restart], "--restart", "--tool-mu-s")
     return 0
 
 
