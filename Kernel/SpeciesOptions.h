@@ -26,7 +26,7 @@ struct SpeciesOptions {
     o.add("restitution", restitution, "-", "restitution: of the simulated pair (--normal linear, with "
           "--collision-time), or of the Hertz dashpot (--normal hertz)", Range::between(0.0, 1.0));
     o.add("youngs-modulus", youngsModulus, "Pa", "Young's modulus E (--normal hertz)", Range::atLeast(0.0));
-    o.add("poisson-ratio", poissonRatio, "-", "Poisson's ratio nu (--normal hertz)", {-1.0, 0.5, false, false});
+    o.add("poisson-ratio", poissonRatio, "-", "Poisson's ratio nu (--normal hertz)", {-1.0, 0.5, true, true});
     o.add("mu-s", muS, "-", "sliding friction coefficient", Range::between(0.0, 10.0));
     o.add("mu-r", muR, "-", "rolling friction coefficient", Range::between(0.0, 10.0));
     o.add("surface-energy", surfaceEnergy, "J/m^2", "surface energy gamma of the linear adhesion (--normal linear)",

@@ -117,6 +117,20 @@ add_test(NAME restart.PouringOntoPlateKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
                  ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlate --width 0.3e-3 --powder-volume 0.02e-9
                  --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03)
+# The same with Hertz-Mindlin, constant-torque rolling and the simplified JKR (the history of every
+# slot model through rebuilds, reorders and restarts).
+set(DPM_POURING_HERTZ --normal hertz --youngs-modulus 1.4e6 --poisson-ratio 0.34 --restitution 0.4
+    --cohesion-energy-density 2.3e4)
+set(DPM_POURING_HERTZ_SCENE --width 0.3e-3 --powder-volume 0.008e-9 --pour-rate 2e-9 --pour-height 0.3e-3
+    --mu-s 0.5 --mu-r 0.1 --time-max 0.03 ${DPM_POURING_HERTZ})
+dpm_add_selftest(PouringOntoPlateHertz PouringOntoPlate ${DPM_POURING_HERTZ_SCENE})
+add_test(NAME reproducible.PouringOntoPlateHertz
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:PouringOntoPlate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reproducible/PouringOntoPlateHertz ${DPM_POURING_HERTZ_SCENE})
+add_test(NAME restart.PouringOntoPlateHertzKilledAndResumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlateHertz --width 0.3e-3 --powder-volume 0.02e-9
+                 --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --time-max 0.03 ${DPM_POURING_HERTZ})
 # A guard's stop at step 0 (summary and HDF5 status), degenerate time steps refused before output.
 dpm_add_unit_test(StopTests StopTests.cpp)
 # No NaN or inf in any output file (an empty layer, an empty size class).

@@ -39,6 +39,24 @@ def main():
     expect_refusal(roller, out, ["--tool-mu-r", "10.5"], "--tool-mu-r", "0 <= tool-mu-r <= 10")
     expect_refusal(blade, out, ["--substrate-mu-s", "nan"], "--substrate-mu-s", "0 <= substrate-mu-s <= 10")
     expect_refusal(roller, out, ["--substrate-mu-r", "-1"], "--substrate-mu-r", "0 <= substrate-mu-r <= 10")
+    # contact-law slots: unknown models, models that need another normal law, Hertz without a material
+    wall = os.path.join(bin_dir, "SelfTests/ParticleWallImpact")
+    expect_refusal(blade, out, ["--normal", "jkr"], "--normal", "linear, hertz")
+    expect_refusal(blade, out, ["--rolling", "type-c"], "--rolling", "auto, spring, cdt")
+    expect_refusal(blade, out, ["--normal", "hertz", "--youngs-modulus", "1e6", "--tangential", "linear"],
+                   "--tangential", "'linear' needs --normal linear")
+    expect_refusal(blade, out, ["--normal", "hertz", "--youngs-modulus", "1e6", "--rolling", "spring"],
+                   "--rolling", "'spring' needs --normal linear")
+    expect_refusal(blade, out, ["--tangential", "mindlin"], "--tangential", "'mindlin' needs --normal hertz")
+    expect_refusal(blade, out, ["--cohesion", "sjkr", "--bond-number", "4"], "--cohesion", "needs --normal hertz")
+    expect_refusal(blade, out, ["--normal", "hertz"], "--youngs-modulus", "needs Young's modulus > 0")
+    expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9"], "--restitution", "0 < e <= 1")
+    expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9", "--restitution", "0.5",
+                               "--collision-time", "1e-6"], "--collision-time", "--normal hertz")
+    expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9", "--restitution", "0.5",
+                               "--surface-energy", "1e-3"], "--surface-energy", "--normal hertz")
+    expect_refusal(wall, out, ["--cohesion-energy-density", "1e4"], "--cohesion-energy-density", "--normal hertz")
+    expect_refusal(wall, out, ["--poisson-ratio", "0.5"], "--poisson-ratio", "< 0.5")
     expect_refusal(blade, out, ["--gap", "0"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--gap", "-1e-4"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--d10", "40e-6"], "--d10", "d10 < d50")

@@ -33,10 +33,14 @@ class HeapBenchmark : public Simulation {
     o.add("bond-number", scene_.bondNumber, "-", "Bo_50 of the adhesion (0: switched off)", Range::between(0.0, 1e4));
     o.add("tool-speed", scene_.toolSpeed, "m/s", "blade speed", Range::atLeast(0.0));
     o.add("width", scene_.width, "m", "periodic width of the heap's bed", Range::above(0.0));
+    o.add("youngs-modulus", scene_.youngsModulus, "Pa", "Young's modulus (--normal hertz)", Range::atLeast(0.0));
+    o.add("poisson-ratio", scene_.poissonRatio, "-", "Poisson's ratio (--normal hertz)", {-1.0, 0.5, true, true});
   }
 
   void setupInitialConditions() override {
     scene_.surfaceEnergy = scene_.surfaceEnergyFromBondNumber(scene_.bondNumber);
+    scene_.normalModel = normalModel();
+    setImpactSpeed(scene_.toolSpeed);
     species().add(scene_.species());
     setRadiiForTimeStep(0.5 * scene_.dMin, 0.5 * scene_.d50, 0.5 * scene_.dMax);
     periodicBox().setPeriodic(1, 0.0, scene_.width);
@@ -55,7 +59,7 @@ class HeapBenchmark : public Simulation {
   bool continueSolve() override { return steps() < std::uint64_t(steps_); }
 
   void actionsAfterSolve() override {
-    std::string effects = "normal";
+    std::string effects = normalModel() == "hertz" ? "hertz" : "normal";
     if (scene_.muS > 0) effects += "+sliding";
     if (scene_.muR > 0) effects += "+rolling";
     if (scene_.surfaceEnergy > 0) effects += "+adhesion";

@@ -38,6 +38,7 @@ class PouringOntoPlate : public Simulation {
     setRadiiForTimeStep(0.5 * psd.minDiameter(), 0.5 * psd.d50(), 0.5 * psd.maxDiameter());
     const double d50 = psd.d50();
     species().add(species_.make(0.5 * sphereMass(0.5 * d50, species_.density), normalModel()));  // t_c, e: of a D50 pair
+    setImpactSpeed(std::sqrt(2.0 * standardGravity * pourHeight_));  // the Hertz time step's speed: the fall's
     if (!(width_ >= 2.0 * psd.maxDiameter()))
       throw OptionError("option --width: must be at least two of the largest diameters, " +
                         std::to_string(2.0 * psd.maxDiameter()) + " m");

@@ -25,6 +25,11 @@ void SpreadingParameters::addOptions(Options& o) {
   o.add("kn", kn, "kg/s^2", "normal stiffness k_n (Table 1)", Range::above(0.0));
   o.add("eta-n", etaN, "kg/s", "normal damping eta_n (Table 1)", Range::atLeast(0.0));
   o.add("adhesion-stiffness-ratio", adhesionStiffnessRatio, "-", "k_adh / k_n (Table 1: 0.5)", Range::above(0.0));
+  o.add("youngs-modulus", youngsModulus, "Pa", "Young's modulus E (--normal hertz; Ti-6Al-4V: 1.1e11, with a "
+        "time step about 1e3 times shorter than the paper's)", Range::atLeast(0.0));
+  o.add("poisson-ratio", poissonRatio, "-", "Poisson's ratio nu (--normal hertz)", {-1.0, 0.5, true, true});
+  o.add("restitution", restitution, "-", "restitution of the Hertz dashpot (--normal hertz); 0: that of the "
+        "linear law's D50 pair (from --kn, --eta-n)", Range::between(0.0, 1.0));
   o.add("mu-s", muS, "-", "sliding friction coefficient (Table 2: 0.05 .. 0.5)", Range::between(0.0, 10.0));
   o.add("mu-r", muR, "-", "rolling friction coefficient (Table 2: 0.005 .. 0.4)", Range::between(0.0, 10.0));
   o.add("tool-mu-s", toolMuS, "-", "sliding friction coefficient of the powder against the tool (blade, "
@@ -128,6 +133,18 @@ SpeciesParameters SpreadingParameters::species() const {
   s.slidingFriction = muS;
   s.rollingFriction = muR;
   s.surfaceEnergy = surfaceEnergy;
+  if (normalModel == "hertz") {
+    s.youngsModulus = youngsModulus;
+    s.poissonRatio = poissonRatio;
+    s.restitution = restitution > 0.0 ? restitution : normalCollision(s, 0.5 * d50, 0.5 * d50).restitution;
+    if (surfaceEnergy > 0.0 && youngsModulus > 0.0) {
+      // the simplified JKR's pull-off (pi k_c)^3 R*^2 / (12 E*^2) equal to 3/2 pi gamma R* of the D50 pair
+      const double reff = 0.25 * d50, estar = youngsModulus / (2.0 * (1.0 - poissonRatio * poissonRatio));
+      const double pullOff = 1.5 * M_PI * surfaceEnergy * reff;
+      s.cohesionEnergyDensity = std::cbrt(12.0 * estar * estar * pullOff / (reff * reff)) / M_PI;
+      s.surfaceEnergy = 0.0;
+    }
+  }
   return s;
 }
 

@@ -14,6 +14,9 @@ struct SpreadingParameters {
   std::string preset = "small";
   // material (Table 1) and the study's factors (Table 2)
   double density = 4430.0, kn = 2.2, etaN = 3.3e-6, adhesionStiffnessRatio = 0.5;
+  // --normal hertz: the material instead of k_n and eta_n (the run's normal model is set by the driver)
+  std::string normalModel = "linear";
+  double youngsModulus = 0.0, poissonRatio = 0.34, restitution = 0.0;
   double muS = 0.5, muR = 0.1, bondNumber = 0.0, surfaceEnergy = 0.0;
   // the powder's friction against the tool and against the substrate (default: muS, muR)
   double toolMuS = 0.5, toolMuR = 0.1, substrateMuS = 0.5, substrateMuR = 0.1;
@@ -36,6 +39,8 @@ struct SpreadingParameters {
   void finalise(const Options& o);
   // The powder's species, and its constants against the tool and the substrate: the same but for
   // the sliding and rolling friction coefficients (--tool-mu-s, ...; the powder's by default).
+  // The powder (with --normal hertz: Hertz material, its restitution by default that of the linear
+  // law's D50 pair, and the Bond number's cohesion as the simplified JKR with the same D50 pull-off).
   SpeciesParameters species() const;
   SpeciesParameters toolSpecies() const;
   SpeciesParameters substrateSpecies() const;

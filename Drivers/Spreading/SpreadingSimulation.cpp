@@ -30,6 +30,7 @@ void SpreadingSimulation::addOptions(Options& o) {
 
 void SpreadingSimulation::setupInitialConditions() {
   scene_.finalise(options());
+  scene_.normalModel = normalModel();
   const SpreadingParameters& s = scene_;
   psd_ = std::make_unique<ParticleSizeDistribution>(s.d10, s.d50, s.d90, s.dMin, s.dMax);
   // Species 0 is the powder; the tool's and the substrate's walls have species of their own, and
@@ -56,6 +57,7 @@ void SpreadingSimulation::setupInitialConditions() {
   insertedDiameters_.reserve(particles().size());
   for (double radius : particles().radius) insertedDiameters_.push_back(2.0 * radius);
   fallTime_ = std::sqrt(2.0 * insertionHeight_ / -gravity().z());
+  setImpactSpeed(std::max(s.toolSpeed, -gravity().z() * fallTime_));  // the Hertz time step's speed
   const std::size_t firstToolWall = walls().size();
   addTool();
   for (std::size_t w = firstToolWall; w < walls().size(); ++w) walls()[w]->species = tool;  // every wall of the tool
