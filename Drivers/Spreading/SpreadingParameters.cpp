@@ -26,7 +26,7 @@ void SpreadingParameters::addOptions(Options& o) {
   o.add("eta-n", etaN, "kg/s", "normal damping eta_n (Table 1)", Range::atLeast(0.0));
   o.add("adhesion-stiffness-ratio", adhesionStiffnessRatio, "-", "k_adh / k_n (Table 1: 0.5)", Range::above(0.0));
   o.add("youngs-modulus", youngsModulus, "Pa", "Young's modulus E (--normal hertz; Ti-6Al-4V: 1.1e11, with a "
-        "time step about 1e3 times shorter than the paper's)", Range::atLeast(0.0));
+        "time step about 100 times shorter than the paper's)", Range::atLeast(0.0));
   o.add("poisson-ratio", poissonRatio, "-", "Poisson's ratio nu (--normal hertz)", {-1.0, 0.5, true, true});
   o.add("restitution", restitution, "-", "restitution of the Hertz dashpot (--normal hertz); 0: that of the "
         "linear law's D50 pair (from --kn, --eta-n)", Range::between(0.0, 1.0));
