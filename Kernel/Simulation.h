@@ -168,7 +168,7 @@ class Simulation {
   void readRestart(RestartReader& r);
   void finishOutput(const std::string& status);
   void chooseContactLaw();  // the force engine, once the driver has added its species
-  void checkMaterials(const ContactLawChoice& choice) const;
+  void checkMaterials() const;  // every species usable with the law, or OptionError
   void resolveTimeStep();
   void prepareOutput();
   void claimOutputDirectory();

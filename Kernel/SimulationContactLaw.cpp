@@ -26,32 +26,14 @@ void Simulation::chooseContactLaw() {
   } catch (const std::invalid_argument& e) {
     throw OptionError(e.what());
   }
-  checkMaterials(choice);
+  checkMaterials();
   summary_.set("contact_law", engine_->describe());
 }
 
-void Simulation::checkMaterials(const ContactLawChoice& choice) const {
+void Simulation::checkMaterials() const {
   for (std::size_t a = 0; a < species_.size(); ++a) {
-    const SpeciesParameters& s = species_[a];
-    auto refuse = [&](const std::string& option, const std::string& why) {
-      std::ostringstream msg;
-      msg << "option --" << option << ": " << why << " (species " << a << ")";
-      throw OptionError(msg.str());
-    };
-    if (choice.normal == "hertz") {
-      if (!(s.youngsModulus > 0.0)) refuse("youngs-modulus", "--normal hertz needs Young's modulus > 0 Pa (inf: rigid)");
-      if (!(s.poissonRatio > -1.0 && s.poissonRatio < 0.5)) refuse("poisson-ratio", "allowed: -1 < nu < 0.5");
-      if (!(s.restitution > 0.0 && s.restitution <= 1.0)) refuse("restitution", "--normal hertz needs 0 < e <= 1");
-    }
-    if (s.surfaceEnergy > 0.0 && s.cohesionEnergyDensity > 0.0)
-      refuse("cohesion-energy-density", "give either a surface energy (the linear adhesion) or a cohesion energy "
-             "density (the simplified JKR), not both");
-    if (s.cohesionEnergyDensity > 0.0 && choice.normal != "hertz")
-      refuse("cohesion-energy-density", "the simplified JKR needs --normal hertz; with --normal linear use the "
-             "surface energy");
-    if (s.surfaceEnergy > 0.0 && choice.normal == "hertz")
-      refuse("surface-energy", "the linear adhesion needs --normal linear; with --normal hertz use "
-             "--cohesion-energy-density");
+    const std::string why = engine_->materialRefusal(species_[a]);
+    if (!why.empty()) throw OptionError(why + " (species " + std::to_string(a) + ")");
   }
 }
 

@@ -64,6 +64,15 @@ struct ContactLaw {
            ", cohesion " + Cohesion::name;
   }
 
+  // Why a species cannot be used with this law ("" if it can): the normal and cohesion models
+  // check their material inputs.
+  static std::string refusal(const SpeciesParameters& s) {
+    std::string why = Normal::refusal(s);
+    if constexpr (adhesion)
+      if (why.empty()) why = Cohesion::refusal(s);
+    return why;
+  }
+
   // How far apart (as a negative overlap) a pair still interacts.
   static double range(const PairParameters& p, double effectiveRadius) {
     if constexpr (hasRange) return Cohesion::range(p, effectiveRadius);

@@ -5,6 +5,7 @@
 // linear law. The restitution this gives differs a little from the e put in and does not depend
 // on speed; hertzRestitution() integrates it (reported per pair).
 #include <cmath>
+#include <string>
 
 #include "Species/ContactGeometry.h"
 #include "Species/HertzCollision.h"
@@ -26,6 +27,13 @@ struct HertzViscoelastic {
   static double elasticEnergy(const PairParameters& p, double overlap, double effectiveRadius, const History&) {
     return overlap > 0.0 ? (8.0 / 15.0) * p.effectiveModulus * std::sqrt(effectiveRadius) * std::pow(overlap, 2.5)
                          : 0.0;
+  }
+  // Why a species cannot be used with this model ("" if it can).
+  static std::string refusal(const SpeciesParameters& s) {
+    if (!(s.youngsModulus > 0.0)) return "option --youngs-modulus: --normal hertz needs Young's modulus > 0 Pa";
+    if (!(s.poissonRatio > -1.0 && s.poissonRatio < 0.5)) return "option --poisson-ratio: allowed: -1 < nu < 0.5";
+    if (!(s.restitution > 0.0 && s.restitution <= 1.0)) return "option --restitution: --normal hertz needs 0 < e <= 1";
+    return "";
   }
   static OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters& p, double radiusI,
                                         double radiusJ, double speed) {

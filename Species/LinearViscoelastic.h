@@ -2,6 +2,8 @@
 // Normal slot, "linear": the linear spring-dashpot (Cundall and Strack), f = k_n delta + eta_n d(delta)/dt.
 // There is no tension cut-off on the dashpot, so t_c and e of a pair follow the closed forms; the
 // force acts while delta > 0.
+#include <string>
+
 #include "Species/ContactGeometry.h"
 #include "Species/PairParameters.h"
 
@@ -21,6 +23,7 @@ struct LinearViscoelastic {
   static double elasticEnergy(const PairParameters& p, double overlap, double /*effectiveRadius*/, const History&) {
     return overlap > 0.0 ? 0.5 * p.normalStiffness * overlap * overlap : 0.0;
   }
+  static std::string refusal(const SpeciesParameters&) { return ""; }
   // t_c, e and the stable step of a pair (radiusJ = 0: a wall), from the closed forms.
   static OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters&, double radiusI,
                                         double radiusJ, double /*speed*/) {

@@ -2,6 +2,8 @@
 // Cohesion slot, "linear": the paper's reversible adhesion (eq. 2), a constant pull
 // f_max = 3/2 pi gamma R_eff while overlapping, falling linearly with stiffness k_adh to zero at
 // overlap -f_max/k_adh.
+#include <string>
+
 #include "Species/ContactGeometry.h"
 #include "Species/PairParameters.h"
 
@@ -13,6 +15,10 @@ struct ReversibleAdhesion {
   static constexpr bool present = true, hasRange = true;
   using History = NoHistory<3>;
 
+  static std::string refusal(const SpeciesParameters& s) {
+    return s.cohesionEnergyDensity > 0.0 ? "option --cohesion-energy-density: the simplified JKR needs --normal hertz; "
+                                           "the linear adhesion takes --surface-energy" : "";
+  }
   static double maximumForce(const PairParameters& p, double effectiveRadius) {
     return p.adhesionForcePerRadius * effectiveRadius;
   }

@@ -7,6 +7,7 @@
 //   where it pulls with  F_pull-off = (pi k_c)^3 R*^2 / (12 E*^2).
 // It acts only in contact (no range beyond it).
 #include <cmath>
+#include <string>
 
 #include "Species/ContactGeometry.h"
 #include "Species/PairParameters.h"
@@ -19,6 +20,10 @@ struct SimplifiedJkr {
   static constexpr bool present = true, hasRange = false;
   using History = NoHistory<3>;
 
+  static std::string refusal(const SpeciesParameters& s) {
+    return s.surfaceEnergy > 0.0 ? "option --surface-energy: the linear adhesion needs --normal linear; with "
+                                   "--normal hertz the simplified JKR takes --cohesion-energy-density" : "";
+  }
   static double range(const PairParameters&, double) { return 0.0; }
   static double force(const PairParameters& p, double overlap, double effectiveRadius) {
     return overlap > 0.0 ? -M_PI * p.cohesionEnergyDensity * effectiveRadius * overlap : 0.0;
