@@ -18,6 +18,7 @@ class ContactForceEngine final : public ForceEngine {
 
   std::string describe() const override { return Law::describe(); }
   bool keepsHistory() const override { return Law::hasHistory; }
+  bool producesTorques() const override { return Law::torques; }
   std::string materialRefusal(const SpeciesParameters& s) const override { return Law::refusal(s); }
 
   double largestRange(const SpeciesTable& table, double largestRadius) const override {

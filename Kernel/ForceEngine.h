@@ -30,6 +30,7 @@ class ForceEngine {
 
   virtual std::string describe() const = 0;  // the model of each slot
   virtual bool keepsHistory() const = 0;
+  virtual bool producesTorques() const = 0;  // tangential or rolling forces (else torques stay 0)
   // Why species s cannot be used with the law ("option --x: ..."), or "".
   virtual std::string materialRefusal(const SpeciesParameters& s) const = 0;
   // The largest separation beyond contact at which any pair of species interacts, for particles up

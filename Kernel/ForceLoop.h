@@ -106,10 +106,10 @@ inline bool pairResponse(const ParticleStore& p, const NeighbourList& nl, const 
 }
 }  // namespace detail
 
-// Adds to particle j its shares of the crossing pairs (ascending), once the pair pass is done (the
-// same for every law: a law without torques leaves zero torque shares).
+// Adds to particle j its shares of the crossing pairs (ascending), once the pair pass is done; the
+// torque shares only when the law has torques (ForceEngine::producesTorques), else they are unset.
 inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const PairPassScratch& scratch,
-                              std::size_t j) {
+                              std::size_t j, bool torques) {
   const std::uint32_t r0 = nl.crossingToStart[j], r1 = nl.crossingToStart[j + 1];
   if (r0 == r1) return;
   Vec3 f = p.force[j], fnc = p.nonConservativeForce[j], fd = p.dampingForce[j], t = p.torque[j],
@@ -119,14 +119,18 @@ inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const P
     f += s.force;
     fnc += s.nonConservative;
     fd += s.damping;
-    t += s.torque;
-    tr += s.rollingTorque;
+    if (torques) {
+      t += s.torque;
+      tr += s.rollingTorque;
+    }
   }
   p.force[j] = f;
   p.nonConservativeForce[j] = fnc;
   p.dampingForce[j] = fd;
-  p.torque[j] = t;
-  p.rollingTorque[j] = tr;
+  if (torques) {
+    p.torque[j] = t;
+    p.rollingTorque[j] = tr;
+  }
 }
 
 // The pair pass, block by block in parallel. The forces on a particle are summed in one fixed
@@ -168,17 +172,20 @@ void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typena
             share.force.setZero();
             share.nonConservative.setZero();
             share.damping.setZero();
-            share.torque.setZero();
-            share.rollingTorque.setZero();
+            if constexpr (Law::torques) {
+              share.torque.setZero();
+              share.rollingTorque.setZero();
+            }
             continue;
           }
           share.force = -resp.force;
           share.nonConservative = -resp.nonConservativeForce;
           share.damping = -resp.dampingForce;
-          if constexpr (Law::torques) share.torque = resp.torqueJ;
-          else share.torque.setZero();
-          if constexpr (Law::rolling) share.rollingTorque = -resp.rollingTorque;
-          else share.rollingTorque.setZero();
+          if constexpr (Law::torques) {
+            share.torque = resp.torqueJ;
+            if constexpr (Law::rolling) share.rollingTorque = -resp.rollingTorque;
+            else share.rollingTorque.setZero();
+          }
         }
         fi += resp.force;
         fnci += resp.nonConservativeForce;

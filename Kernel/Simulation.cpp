@@ -194,8 +194,9 @@ void Simulation::initialForces() {
   });
   computeContactForces();
   addExternalForces();
+  const bool torques = engine_->producesTorques();
   pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-    for (std::size_t i = first; i < last; ++i) addCrossingShares(particles_, neighbours_, *pairScratch_, i);
+    for (std::size_t i = first; i < last; ++i) addCrossingShares(particles_, neighbours_, *pairScratch_, i, torques);
   });
 }
 
@@ -277,9 +278,10 @@ void Simulation::firstHalfKickAndDrift() {
 
 void Simulation::secondHalfKick() {
   withExternalForces([&](auto external) {
+    const bool torques = engine_->producesTorques();
     pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
       for (std::size_t i = first; i < last; ++i) {
-        addCrossingShares(particles_, neighbours_, *pairScratch_, i);  // the forces' last part
+        addCrossingShares(particles_, neighbours_, *pairScratch_, i, torques);  // the forces' last part
         Vec3 v0;
         if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
         kick(i, 0.5 * timeStep_);
