@@ -1,6 +1,7 @@
 #pragma once
 // Follows one collision step by step and reports what the verification drivers write:
-// restitution (normal and tangential), contact duration, rebound angle and spin, largest overlap.
+// restitution (normal and tangential), contact duration, rebound angle and spin, largest overlap,
+// the largest normal contact force, and the signed normal and tangential velocities before and after.
 #include <cmath>
 
 #include "IO/JsonWriter.h"
@@ -15,7 +16,8 @@ class CollisionRecorder {
   CollisionRecorder(const Vec3& normal, const Vec3& tangent, const Vec3& spinAxis, double range)
       : normal_(normal), tangent_(tangent), spinAxis_(spinAxis), range_(range) {}
 
-  void observe(double t, double overlap, const Vec3& relativeVelocity, const Vec3& spin) {
+  // contactForce: the contact force on the moving particle at time t (without gravity)
+  void observe(double t, double overlap, const Vec3& relativeVelocity, const Vec3& spin, const Vec3& contactForce) {
     if (!started_) {
       if (overlap > 0.0 && havePrevious_) {
         started_ = true;
@@ -34,7 +36,10 @@ class CollisionRecorder {
       after_ = relativeVelocity;
       spinAfter_ = spin.dot(spinAxis_);
     }
-    if (started_ && !left_) maxOverlap_ = std::max(maxOverlap_, overlap);
+    if (started_ && !left_) {
+      maxOverlap_ = std::max(maxOverlap_, overlap);
+      maxNormalForce_ = std::max(maxNormalForce_, contactForce.dot(normal_));
+    }
     previousTime_ = t;
     previousOverlap_ = overlap;
     previousVelocity_ = relativeVelocity;
@@ -58,6 +63,13 @@ class CollisionRecorder {
     j.set("rebound_angle_deg", started_ ? std::atan2(std::abs(vtAfter), vnAfter) * 180.0 / M_PI : NAN);
     j.set("rebound_spin", free_ ? spinAfter_ : lastSpin_);
     j.set("max_overlap", maxOverlap_);
+    j.set("max_normal_force", maxNormalForce_);
+    // the relative centre velocity along the normal and the tangent, signed (the ratios above lose
+    // the sign when there is no tangential velocity before)
+    j.set("velocity_normal_before", started_ ? vnBefore : NAN);
+    j.set("velocity_tangential_before", started_ ? vtBefore : NAN);
+    j.set("velocity_normal_after", started_ ? vnAfter : NAN);
+    j.set("velocity_tangential_after", started_ ? vtAfter : NAN);
   }
 
  private:
@@ -68,6 +80,7 @@ class CollisionRecorder {
   double range_;
   bool havePrevious_ = false, started_ = false, left_ = false, free_ = false;
   double previousTime_ = 0, previousOverlap_ = 0, start_ = 0, end_ = 0, maxOverlap_ = 0, lastTime_ = 0;
+  double maxNormalForce_ = 0;
   Vec3 previousVelocity_ = Vec3::Zero(), before_ = Vec3::Zero(), after_ = Vec3::Zero(), lastVelocity_ = Vec3::Zero();
   double spinAfter_ = 0, lastSpin_ = 0;
 };

@@ -54,7 +54,8 @@ class ParticleParticleCollision : public Simulation {
     const ParticleStore& p = particles();
     const std::size_t mover = p.id[0] == 1 ? 0 : 1, target = 1 - mover;
     const double overlap = p.radius[0] + p.radius[1] - (p.position[mover] - p.position[target]).norm();
-    recorder_->observe(time(), overlap, p.velocity[mover] - p.velocity[target], p.angularVelocity[mover]);
+    recorder_->observe(time(), overlap, p.velocity[mover] - p.velocity[target], p.angularVelocity[mover],
+                       p.force[mover]);
   }
   bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
   void actionsAfterSolve() override { recorder_->write(summary()); }

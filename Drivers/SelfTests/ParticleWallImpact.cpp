@@ -51,7 +51,8 @@ class ParticleWallImpact : public Simulation {
 
   void actionsAfterTimeStep() override {
     const ParticleStore& p = particles();
-    recorder_->observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0]);
+    recorder_->observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0],
+                       p.force[0] - p.mass[0] * gravity());
   }
   bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
   void actionsAfterSolve() override { recorder_->write(summary()); }
