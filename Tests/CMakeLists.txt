@@ -21,6 +21,27 @@ dpm_add_selftest(ParticleWallImpactOblique ParticleWallImpact --speed 0.1 --angl
 dpm_add_selftest(ParticleWallImpactAdhesive ParticleWallImpact --speed 0.02 --surface-energy 4e-4 --mu-s 0.5)
 dpm_add_selftest(ParticleParticleCollisionUnequal ParticleParticleCollision --radius 28e-6 --radius2 12e-6 --speed 0.2 --angle 20 --mu-s 0.5 --mu-r 0.1)
 dpm_add_selftest(ParticleParticleCollisionTimeRestitution ParticleParticleCollision --collision-time 1e-5 --restitution 0.4 --speed 0.1)
+# Chung & Ooi (2011) with Hertz-Mindlin (docs/verification.md): single runs against stored references
+# (test 1 glass pair at 2 x 10 m/s; test 2 Al alloy on the rigid plane; test 4 Al oxide at 45 deg, gross
+# sliding; test 6 Al alloy with backspin only at x = 0.6, gross sliding; test 8 Al alloy on the 1000x
+# sphere at x = 1.52, microslip), and the whole benchmark's script with --quick (about 5 s).
+set(DPM_HERTZ --normal hertz --time-step-ratio 0.01)
+set(DPM_AL_ALLOY --youngs-modulus 7e10 --poisson-ratio 0.33 --density 2700)
+dpm_add_selftest(ChungOoiTest1Glass ParticleParticleCollision ${DPM_HERTZ} --youngs-modulus 4.8e10 --poisson-ratio 0.2
+                 --density 2800 --radius 0.01 --speed 20 --restitution 1)
+dpm_add_selftest(ChungOoiTest2AlAlloy ParticleWallImpact ${DPM_HERTZ} --youngs-modulus 7e10 --poisson-ratio 0.3
+                 --density 2699 --radius 0.1 --speed 0.2 --restitution 1 --time-max 0.02)
+dpm_add_selftest(ChungOoiTest4Angle45 ParticleWallImpact ${DPM_HERTZ} --youngs-modulus 3.8e11 --poisson-ratio 0.23
+                 --density 4000 --radius 2.5e-3 --speed 3.9 --angle 45 --mu-s 0.092 --restitution 0.98)
+dpm_add_selftest(ChungOoiTest6Backspin ParticleWallImpact ${DPM_HERTZ} ${DPM_AL_ALLOY} --radius 0.1 --speed 0.2
+                 --spin -7 --mu-s 0.4 --restitution 0.5 --time-max 0.02)
+dpm_add_selftest(ChungOoiTest8Microslip ParticleParticleCollision ${DPM_HERTZ} ${DPM_AL_ALLOY} --radius 0.1
+                 --radius2 0.5 --density2 2.7e6 --youngs-modulus2 7e13 --speed 0.2 --spin -2.76
+                 --mu-s 0.4 --restitution 0.5 --time-max 0.03)
+add_test(NAME verification.ChungOoi
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/Drivers/SelfTests/chung_ooi.py --quick --build ${PROJECT_BINARY_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/verification/chung-ooi
+                 --markdown ${CMAKE_CURRENT_BINARY_DIR}/verification/chung-ooi/table.md)
 dpm_add_selftest(SphereOnPlaneSliding SphereOnPlane --speed 0.01 --mu-s 0.3 --time-max 0.02)
 dpm_add_selftest(SphereOnPlaneRollingResistance SphereOnPlane --speed 0.01 --spin 540.5405405405405 --mu-s 0.5 --mu-r 0.05 --time-max 0.05)
 dpm_add_unit_test(ThreadDeterminismTests ThreadDeterminismTests.cpp)
