@@ -2,8 +2,8 @@
 // Normal slot, "hertz": Hertz's elastic force with the dashpot of LIGGGHTS and EDEM (Tsuji's
 // form), f = 4/3 E* sqrt(R*) delta^1.5 + 2 sqrt(5/6) (-beta) sqrt(S_n m*) d(delta)/dt,
 // S_n = 2 E* sqrt(R* delta), beta = ln e / sqrt(ln^2 e + pi^2). No tension cut-off, as for the
-// linear law. The restitution this gives differs a little from the e put in and does not depend
-// on speed; hertzRestitution() integrates it (reported per pair).
+// linear law: so the restitution is the e put in (to about 1e-6; with a cut-off it would be higher),
+// whatever the speed; hertzRestitution() integrates it (reported per pair).
 #include <cmath>
 
 #include "Species/ContactGeometry.h"

@@ -47,6 +47,8 @@ dpm_add_selftest(SphereOnPlaneRollingResistance SphereOnPlane --speed 0.01 --spi
 dpm_add_unit_test(ThreadDeterminismTests ThreadDeterminismTests.cpp)
 dpm_add_unit_test(NeighbourListBlocksTests NeighbourListBlocksTests.cpp)
 dpm_add_unit_test(ContactLawTests ContactLawTests.cpp)
+# The Hertz family (Hertz, Mindlin, CDT, simplified JKR, E* and G*) against closed forms.
+dpm_add_unit_test(HertzMindlinTests HertzMindlinTests.cpp)
 dpm_add_unit_test(BoundaryTests BoundaryTests.cpp)
 dpm_add_unit_test(KernelPhysicsTests KernelPhysicsTests.cpp)
 dpm_add_unit_test(KernelBookkeepingTests KernelBookkeepingTests.cpp)
