@@ -94,12 +94,14 @@ void Simulation::resolveTimeStep() {
 }
 
 void Simulation::reportPairs(JsonObject& j) const {
-  const SpeciesParameters& s = species_[0];
+  // species 0 with itself, and against the first wall (of its own material, if it has one)
+  const std::size_t w = walls_.empty() ? 0 : walls_.front()->species;
   const char* names[3] = {"smallest", "median", "largest"};
   for (int k = 0; k < 3; ++k) {
     const double r = radiiForTimeStep_[k];
-    const OscillatorProperties pair = engine_->collision(s, species_.pair(0, 0), r, r, impactSpeed_),
-                               wall = engine_->collision(s, species_.pair(0, 0), r, 0.0, impactSpeed_);
+    const OscillatorProperties pair = engine_->collision(species_[0], species_.pair(0, 0), r, r, impactSpeed_),
+                               wall = engine_->collision(species_.mixed(0, w), species_.pair(0, w), r, 0.0,
+                                                         impactSpeed_);
     j.set(std::string("collision_time_") + names[k], pair.collisionTime);
     j.set(std::string("restitution_") + names[k], pair.restitution);
     j.set(std::string("collision_time_wall_") + names[k], wall.collisionTime);

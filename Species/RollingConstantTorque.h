@@ -1,6 +1,6 @@
 #pragma once
 // Rolling slot, "cdt": the constant directional torque of EDEM and LIGGGHTS ("type A",
-// rolling_friction cdt; Ai et al. 2011): M_r = -mu_r |f_n| R* w_r / |w_r| on i, -M_r on j, with
+// rolling_friction cdt; Ai et al. 2011): M_r = -mu_r max(f_n, 0) R* w_r / |w_r| on i, -M_r on j, with
 // w_r the rolling part of w_i - w_j (its twist about n removed). No history and no stored
 // energy: all its work is dissipated. Like the originals it has no rest state: at a standstill the
 // torque reverses every step, which leaves a jitter of the spin of about M_r dt / I.
@@ -22,7 +22,8 @@ struct RollingConstantTorque {
     const Vec3 rolling = g.relativeSpin - g.normal * g.normal.dot(g.relativeSpin);
     const double speed = rolling.norm();
     if (!(speed > 0.0)) return;
-    const Vec3 torque = (-p.rollingFriction * std::abs(repulsiveForce) * g.effectiveRadius / speed) * rolling;
+    if (!(repulsiveForce > 0.0)) return;  // no torque while the normal dashpot pulls (as for Mindlin)
+    const Vec3 torque = (-p.rollingFriction * repulsiveForce * g.effectiveRadius / speed) * rolling;
     r.torqueI += torque;
     r.torqueJ -= torque;
     r.rollingTorque += torque;
