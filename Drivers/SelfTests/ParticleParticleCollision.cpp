@@ -47,6 +47,9 @@ class ParticleParticleCollision : public Simulation {
     particles().add(Vec3::Zero(), Vec3::Zero(), r2, rho2, species2, Vec3(0, spin2_, 0));
     particles().add(Vec3(0, 0, radius_ + r2 + range + 0.01 * reff), speed_ * Vec3(std::sin(a), 0, -std::cos(a)),
                     radius_, s.density, 0, Vec3(0, spin_, 0));
+    // large spheres take longer than the default --time-max to cross their starting gap
+    const double approach = (range + 0.01 * reff) / (speed_ * std::cos(a));
+    if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
     recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
   }
 

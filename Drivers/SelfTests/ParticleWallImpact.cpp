@@ -46,6 +46,9 @@ class ParticleWallImpact : public Simulation {
     const double a = angle_ * M_PI / 180.0;
     particles().add(Vec3(0, 0, radius_ + range + 0.01 * radius_), speed_ * Vec3(std::sin(a), 0, -std::cos(a)), radius_,
                     s.density, 0, Vec3(0, spin_, 0));
+    // a large sphere takes longer than the default --time-max to cross its starting gap
+    const double approach = (range + 0.01 * radius_) / (speed_ * std::cos(a));
+    if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
     recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
   }
 

@@ -3,7 +3,7 @@
 
 L. Chung, J.Y. Ooi, "Benchmark tests for verifying discrete element modelling codes at particle
 impact level", Granular Matter 13:643-656 (2011). The set-ups, materials and digitised paper points
-are those of the research note /work/shared/notes/chung-ooi-2011.md (sources: Yade's and Kratos'
+are those of the research note docs/verification-sources.md (sources: Yade's and Kratos'
 benchmark scripts, Kratos' paper_data/*.dat and PySPH's test_chung_paper/*.csv). Runs the verification
 drivers ParticleWallImpact and ParticleParticleCollision for every test and material, compares with
 the closed forms (Hertz; rigid-body impulse theory in gross sliding) and with the digitised paper
