@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "Tests/ContactFixture.h"
 #include "Species/ContactModels.h"
 #include "Species/PairParameters.h"
 #include "Species/SpeciesTable.h"
@@ -44,17 +45,9 @@ PairParameters pairWith(double muS, double muR, double gamma) {
   return PairParameters::from(s);
 }
 
+// an equal pair: R_i = R_j = 2 R_eff
 ContactGeometry touching(const Vec3& normal, double overlap, double overlapRate, double reff) {
-  ContactGeometry g;
-  g.normal = normal.normalized();
-  g.overlap = overlap;
-  g.overlapRate = overlapRate;
-  g.contactVelocity = Vec3::Zero();
-  g.relativeSpin = Vec3::Zero();
-  g.effectiveRadius = reff;
-  g.armI = 2.0 * reff - 0.5 * overlap;  // an equal pair: R_i = R_j = 2 R_eff
-  g.armJ = g.armI;
-  return g;
+  return test::contactAt(normal, overlap, overlapRate, reff, 2.0 * reff - 0.5 * overlap, 2.0 * reff - 0.5 * overlap);
 }
 
 TEST(LinearViscoelastic, ForceIsSpringPlusDashpotWithoutTensionCutoff) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "Tests/ContactFixture.h"
 #include "Species/ContactModels.h"
 #include "Species/HertzCollision.h"
 #include "Species/PairParameters.h"
@@ -31,18 +32,9 @@ PairParameters hertzPair(double e, double muS = 0.0, double muR = 0.0, double co
   return PairParameters::from(s, s, wall);
 }
 
+// against a wall (arm R* - delta/2 on i)
 ContactGeometry contact(const Vec3& normal, double overlap, double overlapRate, double reff, double mass) {
-  ContactGeometry g;
-  g.normal = normal.normalized();
-  g.overlap = overlap;
-  g.overlapRate = overlapRate;
-  g.contactVelocity = Vec3::Zero();
-  g.relativeSpin = Vec3::Zero();
-  g.effectiveRadius = reff;
-  g.effectiveMass = mass;
-  g.armI = reff - 0.5 * overlap;
-  g.armJ = 0.0;
-  return g;
+  return test::contactAt(normal, overlap, overlapRate, reff, reff - 0.5 * overlap, 0.0, mass);
 }
 
 double hertzForce(const PairParameters& p, double overlap, double reff) {
