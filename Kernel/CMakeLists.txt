@@ -1,5 +1,6 @@
 add_library(dpm_kernel STATIC
   ForceEngine.cpp
+  KickSweep.cpp
   NeighbourList.cpp
   Options.cpp
   Simulation.cpp

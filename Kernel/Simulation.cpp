@@ -14,6 +14,7 @@
 
 #include "IO/AtomicFile.h"
 #include "Kernel/ForceLoop.h"
+#include "Kernel/KickSweep.h"
 #include "IO/Hdf5Writer.h"
 
 namespace dpm {
@@ -227,18 +228,6 @@ void Simulation::computeContactForces() {
   wallWork_ += tally.wallWork;
 }
 
-void Simulation::kick(std::size_t i, double halfStep) {
-  ParticleStore& p = particles_;
-  const Vec3 v0 = p.velocity[i], w0 = p.angularVelocity[i];
-  p.velocity[i] += (halfStep * p.inverseMass[i]) * p.force[i];
-  p.angularVelocity[i] += (halfStep * p.inverseInertia[i]) * p.torque[i];
-  // work of the dashpot and friction forces and of the torques, as the kick changes the kinetic energy
-  const Vec3 vSum = v0 + p.velocity[i], wSum = w0 + p.angularVelocity[i];
-  dissipation_.total[i] -= 0.5 * halfStep * (p.nonConservativeForce[i].dot(vSum) + p.torque[i].dot(wSum));
-  dissipation_.normal[i] -= 0.5 * halfStep * p.dampingForce[i].dot(vSum);
-  dissipation_.rolling[i] -= 0.5 * halfStep * p.rollingTorque[i].dot(wSum);
-}
-
 template <class Loop>
 void Simulation::withExternalForces(Loop&& loop) {
   // the sweeps are compiled twice: a scene without external forces pays nothing for them
@@ -259,16 +248,17 @@ void Simulation::firstHalfKickAndDrift() {
   const double dt = timeStep_;
   withExternalForces([&](auto external) {
     pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-      for (std::size_t i = first; i < last; ++i) {
-        Vec3 v0;
-        if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
-        kick(i, 0.5 * dt);
-        if constexpr (decltype(external)::value) {
+      const KickArrays a(particles_, dissipation_);
+      if constexpr (!decltype(external)::value) {
+        firstHalfSweep(a, first, last, dt, gravity_);  // resets the spent forces in the same sweep
+      } else {
+        for (std::size_t i = first; i < last; ++i) {
+          const Vec3 v0 = particles_.velocity[i];
+          kick::one(a, i, 0.5 * dt);
           externalWork_[i] += 0.25 * dt * externalForce_[i].dot(v0 + particles_.velocity[i]);
           externalForce_[i].setZero();
+          kick::driftAndReset(a, i, dt, gravity_);
         }
-        particles_.position[i] += dt * particles_.velocity[i];
-        resetForces(i);  // the old forces are spent (in the same pass: one sweep over memory)
       }
     });
   });
@@ -280,13 +270,16 @@ void Simulation::secondHalfKick() {
   withExternalForces([&](auto external) {
     const bool torques = engine_->producesTorques();
     pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
-      for (std::size_t i = first; i < last; ++i) {
-        addCrossingShares(particles_, neighbours_, *pairScratch_, i, torques);  // the forces' last part
-        Vec3 v0;
-        if constexpr (decltype(external)::value) v0 = particles_.velocity[i];
-        kick(i, 0.5 * timeStep_);
-        if constexpr (decltype(external)::value)
+      const KickArrays a(particles_, dissipation_);
+      if constexpr (!decltype(external)::value) {
+        secondHalfSweep(a, particles_, neighbours_, *pairScratch_, torques, first, last, timeStep_);
+      } else {
+        for (std::size_t i = first; i < last; ++i) {
+          addCrossingShares(particles_, neighbours_, *pairScratch_, i, torques);  // the forces' last part
+          const Vec3 v0 = particles_.velocity[i];
+          kick::one(a, i, 0.5 * timeStep_);
           externalWork_[i] += 0.25 * timeStep_ * externalForce_[i].dot(v0 + particles_.velocity[i]);
+        }
       }
     });
   });

@@ -190,7 +190,6 @@ class Simulation {
   void secondHalfKick();
   void initialForces();  // the same forces at the start, before the first step
   void step();
-  void kick(std::size_t i, double halfStep);
   template <class Loop>
   void withExternalForces(Loop&& loop);  // loop(std::true_type) once external forces are used
   void writeSnapshot();
