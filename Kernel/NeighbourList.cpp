@@ -36,8 +36,8 @@ std::size_t NeighbourList::memoryBytes() const {
   std::size_t chunkBytes = 0;
   for (const Chunk& c : chunks_) chunkBytes += bytes(c.partner) + bytes(c.image);
   return bytes(start) + bytes(partner) + bytes(image) + bytes(carriedFrom) + bytes(crossingStart) +
-         bytes(crossingBase) + bytes(crossingToStart) + bytes(crossingTo) + bytes(reference_) + bytes(cellStart_) +
-         bytes(cellMembers_) + bytes(cellOf_) + bytes(oldStart_) + bytes(oldPartner_) + bytes(oldToNew_) +
+         bytes(crossingBase) + bytes(crossingToStart) + bytes(crossingTo) + bytes(crossingReceivers) +
+         bytes(reference_) + bytes(cellStart_) + bytes(cellMembers_) + bytes(cellOf_) + bytes(oldStart_) + bytes(oldPartner_) + bytes(oldToNew_) +
          bytes(carriedStart_) + bytes(carriedPartner_) + bytes(carriedOrder_) + bytes(carriedOrigin_) + chunkBytes;
 }
 
@@ -235,7 +235,11 @@ void NeighbourList::indexBlocks(std::size_t n) {
     for (; k < start[i + 1]; ++k, ++crossing) ++crossingToStart[partner[k] + 1];
   }
   crossingPairs_ = crossing;
-  for (std::size_t k = 0; k < n; ++k) crossingToStart[k + 1] += crossingToStart[k];
+  crossingReceivers.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (crossingToStart[k + 1] > 0) crossingReceivers.push_back(std::uint32_t(k));
+    crossingToStart[k + 1] += crossingToStart[k];
+  }
   crossingTo.resize(crossing);
   std::vector<std::uint32_t> fill(crossingToStart.begin(), crossingToStart.end() - 1);
   for (std::size_t i = 0; i < n; ++i)

@@ -68,6 +68,8 @@ class NeighbourList {
   std::size_t crossingPairs() const { return crossingPairs_; }
   // crossing pairs in which slot k is the partner, ascending: [crossingToStart[k], crossingToStart[k+1])
   std::vector<std::uint32_t> crossingToStart, crossingTo;
+  // the slots that are the partner of some crossing pair, ascending (those with crossing shares)
+  std::vector<std::uint32_t> crossingReceivers;
 
  private:
   void binParticles(const ParticleStore& p, const PeriodicBox& box, double cellSize);

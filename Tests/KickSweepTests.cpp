@@ -64,6 +64,7 @@ struct State {
     for (std::size_t i = 0; i < n; ++i) {
       const std::uint32_t shares = rng() % 3 == 0 ? std::uint32_t(rng() % 4) : 0;
       nl.crossingToStart[i + 1] = nl.crossingToStart[i] + shares;
+      if (shares > 0) nl.crossingReceivers.push_back(std::uint32_t(i));
     }
     const std::uint32_t total = nl.crossingToStart[n];
     for (std::uint32_t r = 0; r < total; ++r) nl.crossingTo.push_back(std::uint32_t(rng() % total));
