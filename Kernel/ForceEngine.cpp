@@ -27,6 +27,9 @@ std::unique_ptr<ForceEngine> makeForceEngine(const ContactLawChoice& choice, std
   if (!known)
     throw std::invalid_argument("option --normal: '" + choice.normal + "' is not a model; allowed: " +
                                 NormalModels::names());
+  if (!engine)  // a slot the species use has no model that goes with this normal law
+    throw std::invalid_argument("option --normal: no tangential, rolling or cohesion model goes with '" +
+                                choice.normal + "' for what the species use");
   return engine;
 }
 
