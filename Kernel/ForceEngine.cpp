@@ -10,9 +10,9 @@ namespace {
 template <class N>
 void checkNamedModels(const ContactLawChoice& choice) {
   ContactLawChoice named = choice;
-  named.usesSliding = !choice.tangential.empty();
-  named.usesRolling = !choice.rolling.empty();
-  named.usesCohesion = !choice.cohesion.empty();
+  named.usesSliding = choice.tangential != "auto";
+  named.usesRolling = choice.rolling != "auto";
+  named.usesCohesion = choice.cohesion != "auto";
   withContactLawOf<N>(named, [](auto) {});
 }
 }  // namespace

@@ -51,15 +51,20 @@ inline void one(const KickArrays& a, std::size_t i, double halfStep) {
   a.rolling[i] -= 0.5 * halfStep * ConstMap3(a.rollingTorque + k).dot(wSum);
 }
 
-// x += v dt, then the forces start again from the weight, without torque.
-inline void driftAndReset(const KickArrays& a, std::size_t i, double dt, const Vec3& gravity) {
+// The forces start again from the weight, without torque.
+inline void resetForces(const KickArrays& a, std::size_t i, const Vec3& gravity) {
   const std::size_t k = 3 * i;
-  Map3(a.position + k) += dt * ConstMap3(a.velocity + k);
   Map3(a.force + k) = a.mass[i] * gravity;
   Map3(a.nonConservativeForce + k).setZero();
   Map3(a.dampingForce + k).setZero();
   Map3(a.torque + k).setZero();
   Map3(a.rollingTorque + k).setZero();
+}
+
+// x += v dt, then the forces start again from the weight.
+inline void driftAndReset(const KickArrays& a, std::size_t i, double dt, const Vec3& gravity) {
+  Map3(a.position + 3 * i) += dt * ConstMap3(a.velocity + 3 * i);
+  resetForces(a, i, gravity);
 }
 }  // namespace kick
 

@@ -21,9 +21,7 @@ namespace dpm {
 
 Simulation::Simulation(std::string driverName)
     : driverName_(std::move(driverName)), outputDirectory_("out/" + driverName_),
-      pairScratch_(std::make_unique<PairPassScratch>()) {
-  lawChoice_.tangential = lawChoice_.rolling = lawChoice_.cohesion = "auto";
-}
+      pairScratch_(std::make_unique<PairPassScratch>()) {}
 
 Simulation::~Simulation() {
   if (outputLock_ >= 0) ::close(outputLock_);  // releases the folder (the kernel does so at exit too)
@@ -55,28 +53,22 @@ void Simulation::addKernelOptions(Options& o) {
   o.add("restart", restartFile_, "resume from this restart file (written by the same driver and version, with "
         "the same physical options), writing on into --out");
   o.addSwitch("quiet", quiet_, "no progress line");
-  auto models = [](std::string names, bool automatic) {
-    std::vector<std::string> list;
-    if (automatic) list.push_back("auto");
-    for (std::size_t a = 0, b; a <= names.size(); a = b + 1) {
-      b = names.find('|', a);
-      if (b == std::string::npos) b = names.size();
-      list.push_back(names.substr(a, b - a));
-    }
-    return list;
+  auto models = [](std::vector<std::string> names, bool automatic) {
+    if (automatic) names.insert(names.begin(), "auto");
+    return names;
   };
   o.add("normal", lawChoice_.normal, "normal force model: linear (spring-dashpot, --kn --eta-n) or hertz (Hertz "
         "with the LIGGGHTS/EDEM dashpot, from Young's modulus, Poisson's ratio and restitution)",
-        models(NormalModels::names(), false));
+        models(NormalModels::nameList(), false));
   o.add("tangential", lawChoice_.tangential, "sliding friction model (when mu_s > 0): linear spring-dashpot or "
         "mindlin (no-slip Mindlin stiffness, with --normal hertz); auto: linear with linear, mindlin with hertz",
-        models(TangentialModels::names(), true));
+        models(TangentialModels::nameList(), true));
   o.add("rolling", lawChoice_.rolling, "rolling friction model (when mu_r > 0): spring (spring-dashpot, with "
         "--normal linear) or cdt (constant directional torque); auto: spring with linear, cdt with hertz",
-        models(RollingModels::names(), true));
+        models(RollingModels::nameList(), true));
   o.add("cohesion", lawChoice_.cohesion, "cohesion model (when the surface or cohesion energy > 0): linear (the "
         "paper's reversible adhesion, with --normal linear) or sjkr (simplified JKR, with --normal hertz); auto: "
-        "linear with linear, sjkr with hertz", models(CohesionModels::names(), true));
+        "linear with linear, sjkr with hertz", models(CohesionModels::nameList(), true));
   o.add("impact-speed", impactSpeed_, "m/s", "impact speed at which the Hertz law's collision time (for "
         "--time-step-ratio) and stable time step are taken", Range::above(0.0));
 }
@@ -181,13 +173,7 @@ void Simulation::updateLargestRadius() {
   for (double r : particles_.radius) largestRadius_ = std::max(largestRadius_, r);
 }
 
-void Simulation::resetForces(std::size_t i) {
-  particles_.force[i] = particles_.mass[i] * gravity_;
-  particles_.nonConservativeForce[i].setZero();
-  particles_.dampingForce[i].setZero();
-  particles_.torque[i].setZero();
-  particles_.rollingTorque[i].setZero();
-}
+void Simulation::resetForces(std::size_t i) { kick::resetForces(KickArrays(particles_, dissipation_), i, gravity_); }
 
 void Simulation::initialForces() {
   pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {

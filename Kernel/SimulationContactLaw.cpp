@@ -9,15 +9,8 @@
 
 namespace dpm {
 
-namespace {
-std::string modelOption(const std::string& value) { return value == "auto" ? std::string() : value; }
-}  // namespace
-
 void Simulation::chooseContactLaw() {
   ContactLawChoice choice = lawChoice_;
-  choice.tangential = modelOption(choice.tangential);
-  choice.rolling = modelOption(choice.rolling);
-  choice.cohesion = modelOption(choice.cohesion);
   choice.usesSliding = species_.usesSliding();
   choice.usesRolling = species_.usesRolling();
   choice.usesCohesion = species_.usesAdhesion();

@@ -3,6 +3,7 @@
 // and its name in one of these lists), and the call that instantiates the law a run chose.
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "Species/ContactLaw.h"
 #include "Species/HertzViscoelastic.h"
@@ -18,6 +19,7 @@ namespace dpm {
 
 template <class... Models>
 struct ModelList {
+  static std::vector<std::string> nameList() { return {Models::name...}; }
   // "a|b|c"
   static std::string names() {
     std::string s;
@@ -42,11 +44,11 @@ using TangentialModels = ModelList<SlidingFriction, MindlinSliding>;
 using RollingModels = ModelList<RollingFriction, RollingConstantTorque>;
 using CohesionModels = ModelList<ReversibleAdhesion, SimplifiedJkr>;
 
-// What a run asks for: a model name per slot ("" for the tangential, rolling and cohesion slots:
-// the first of the list that goes with the normal law), and whether the species use each slot at
-// all (friction or cohesion > 0 for some pair); a slot not used gets no model.
+// What a run asks for: a model name per slot ("auto" for the tangential, rolling and cohesion
+// slots: the first of the list that goes with the normal law), and whether the species use each
+// slot at all (friction or cohesion > 0 for some pair); a slot not used gets no model.
 struct ContactLawChoice {
-  std::string normal = "linear", tangential, rolling, cohesion;
+  std::string normal = "linear", tangential = "auto", rolling = "auto", cohesion = "auto";
   bool usesSliding = false, usesRolling = false, usesCohesion = false;
 };
 
@@ -54,7 +56,7 @@ namespace detail {
 template <class List, class Absent, class N, class F>
 void pickSlot(bool used, const std::string& name, const char* option, F&& f) {
   if (!used) return f(Absent{});
-  if (name.empty()) return List::template pickDefault<N>(f);
+  if (name == "auto") return List::template pickDefault<N>(f);
   if (!List::pick(name, f))
     throw std::invalid_argument("option --" + std::string(option) + ": '" + name + "' is not a model; allowed: " +
                                 List::names());

@@ -1,6 +1,6 @@
 """Materials and digitised paper points of Chung & Ooi (2011), tests 1-8, for chung_ooi.py.
 
-Everything here is from the research note /work/shared/notes/chung-ooi-2011.md and the stored files it
+Everything here is from the research note docs/verification-sources.md and the stored files it
 names (numbers only; no code copied):
   Yade: benchmark scripts Test1-4.py (Angelidakis, Chareyre, Caulk 2023);
   Kratos DEMApplication: DEM_benchmarks.py, benchmark{1..8}DEM.mdpa, paper_data/benchmark4_graph3.dat,
