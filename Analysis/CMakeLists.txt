@@ -1,5 +1,6 @@
-# General coarse graining here; the spreading layer's metrics (MF, uniformity, master curve) in Spreading/.
-add_library(dpm_analysis STATIC CoarseGraining.cpp Spreading/LayerMetrics.cpp Spreading/LayerUniformity.cpp
+# General coarse graining here; the spreading layer's metrics (MF, uniformity, master curve) in Spreading/;
+# the heap profile, angle of repose and bulk densities of the calibration drivers in Calibration/
+add_library(dpm_analysis STATIC CoarseGraining.cpp Calibration/HeapProfile.cpp Calibration/PackingDensity.cpp Spreading/LayerMetrics.cpp Spreading/LayerUniformity.cpp
             Spreading/MasterCurveFit.cpp)
 target_link_libraries(dpm_analysis PUBLIC dpm_kernel)
 
