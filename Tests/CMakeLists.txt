@@ -173,3 +173,20 @@ add_test(NAME badinput.Fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
          ${CMAKE_CURRENT_BINARY_DIR}/badinput/fuzz)
 # The force hook (addExternalForces): drag to the terminal velocity, the budget's external work.
 dpm_add_unit_test(ExternalForceTests ExternalForceTests.cpp)
+
+# The calibration drivers (docs/calibration.md): the heap profile and flank fits, the bulk packing,
+# surface height and Hausner ratio against hand-computed cases.
+dpm_add_unit_test(CalibrationAnalysisTests CalibrationAnalysisTests.cpp)
+target_link_libraries(CalibrationAnalysisTests PRIVATE dpm_analysis)
+# AngleOfRepose on a tiny heap (0.5 mm plate, 0.17 mm slice, 0.01 mm^3 poured, Bo 4; about 2 s of
+# CPU): the stored reference, and 1 and 2 threads bit-identical; the physics check: frictionless
+# spheres heap at a few degrees, mu_s 0.5 / mu_r 0.4 at more than 20 (about 15 s of CPU).
+set(DPM_HEAP_TINY --base-width 0.5e-3 --width 0.17e-3 --powder-volume 0.01e-9 --pour-rate 1e-9 --pour-height 0.45e-3
+    --pour-width 0.15e-3 --settle-time-max 0.05 --rest-energy-ratio 1e-3 --bond-number 4)
+dpm_add_selftest(AngleOfReposeTiny AngleOfRepose ${DPM_HEAP_TINY})
+add_test(NAME reproducible.AngleOfRepose
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:AngleOfRepose>
+                 ${CMAKE_CURRENT_BINARY_DIR}/reproducible/AngleOfRepose ${DPM_HEAP_TINY})
+add_test(NAME calibration.AngleOfReposeRisesWithFriction
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration_physics_test.py $<TARGET_FILE:AngleOfRepose>
+                 ${CMAKE_CURRENT_BINARY_DIR}/calibration/angle-of-repose)

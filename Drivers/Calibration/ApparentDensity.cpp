@@ -66,7 +66,7 @@ class ApparentDensity : public Simulation {
     species().add(powder_.species());  // the cup and the blade have the powder's constants and friction
     setRadiiForTimeStep(0.5 * powder_.dMin, 0.5 * powder_.d50, 0.5 * powder_.dMax);
     periodicBox().setPeriodic(1, 0.0, width_);
-    const double t = wallThickness(), top = cupHeight_ + pourGap_ + 4.0 * powder_.dMax;
+    const double t = wallThickness();
     // the cup: the floor z = 0 and two side walls x in [-t, 0] and [L, L + t], z in [0, H]; what
     // leaves the cup over a side wall is removed
     cup_ = {&addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero()),
@@ -74,8 +74,15 @@ class ApparentDensity : public Simulation {
             &addWall<ConvexPolyhedronWall>(ConvexPolyhedronWall::blade(cupLength_ + t, 0.0, t, cupHeight_))};
     addDeletionBoundary(Vec3(-1, 0, 0), Vec3(-t, 0, 0));
     addDeletionBoundary(Vec3(1, 0, 0), Vec3(cupLength_ + t, 0, 0));
-    // the blade: bottom on the rim, front just left of the cup, as tall as the pouring area
-    blade_ = &addWall<ConvexPolyhedronWall>(ConvexPolyhedronWall::blade(-t, cupHeight_, t, top - cupHeight_));
+    // the blade: a wedge with its bottom on the rim, its lower front edge just left of the cup and
+    // its front face leaning back at 45 deg, so that what stands above the rim is lifted over the
+    // far wall rather than pinched against its edge; as tall as the pouring area
+    ConvexPolyhedronWall wedge;
+    wedge.addFace(Vec3(0, 0, -1), Vec3(-t, 0, cupHeight_));
+    wedge.addFace(Vec3(1, 0, 1).normalized(), Vec3(-t, 0, cupHeight_));
+    wedge.addFace(Vec3(-1, 0, 0), Vec3(-t - bladeRise() - t, 0, cupHeight_));
+    wedge.addFace(Vec3(0, 0, 1), Vec3(-t, 0, cupHeight_ + bladeRise()));
+    blade_ = &addWall<ConvexPolyhedronWall>(wedge);
 
     InsertionSettings pour;
     pour.lo = Vec3(0.0, 0.0, cupHeight_ + pourGap_);
@@ -205,8 +212,10 @@ class ApparentDensity : public Simulation {
 
  private:
   double wallThickness() const { return 2.0 * powder_.dMax; }
-  // from the front at x = -t to the back past the right wall
-  double bladeTravel() const { return cupLength_ + 3.0 * wallThickness() + powder_.dMax; }
+  // the blade's height above the rim, to the top of the pouring area
+  double bladeRise() const { return pourGap_ + 4.0 * powder_.dMax; }
+  // until its back (at x = -2t - rise) has passed the right wall
+  double bladeTravel() const { return cupLength_ + 3.0 * wallThickness() + bladeRise() + powder_.dMax; }
   bool atRest() const { return kineticEnergyRatio(particles(), -gravity().z(), powder_.d50) < restRatio_; }
 
   void enter(Phase p) {
