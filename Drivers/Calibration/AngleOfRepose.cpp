@@ -181,7 +181,7 @@ class AngleOfRepose : public Simulation {
   PowderParameters powder_;
   double baseWidth_ = 1.5e-3, width_ = 0.2e-3, baseMuS_ = 1.0, baseMuR_ = 0.5;
   double powderVolume_ = 0.08e-9, pourRate_ = 2e-9, pourWidth_ = 0.2e-3, pourHeight_ = 1.2e-3;
-  double batchInterval_ = 1e-3, restRatio_ = 1e-4, settleTimeMax_ = 0.05;
+  double batchInterval_ = 1e-3, restRatio_ = 1e-3, settleTimeMax_ = 0.1;
   double profileBin_ = 0.0, fitLow_ = 0.2, fitHigh_ = 0.8;
   InsertionBoundary* pour_ = nullptr;
   double fallTime_ = 0.0, pourEndTime_ = 0.0, lastRatio_ = 0.0;

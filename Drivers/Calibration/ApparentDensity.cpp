@@ -3,8 +3,8 @@
 // moving across its rim (what it pushes past the side walls is removed), and weighed: the apparent
 // density. Then the cup is tapped --taps times (each tap lifts it by --tap-amplitude and lowers it
 // again along A sin^2(pi f t), one period of --tap-frequency), the powder settling after each tap;
-// the tapped density is the mass over the volume up to the settled surface, and the Hausner ratio
-// is tapped over apparent density.
+// the tapped density is the mass over the volume up to the settled surface (the cup's volume less
+// the surface's drop since the strike), and the Hausner ratio is tapped over apparent density.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -120,6 +120,7 @@ class ApparentDensity : public Simulation {
       case Phase::TapSettle:
         if (atRest() || since >= tapSettleTimeMax_) {
           ++tapsDone_;
+          restAfterLastTap_ = atRest();
           if (tapsDone_ < std::uint64_t(taps_)) startTap();
           else enter(Phase::Done);
         }
@@ -138,8 +139,11 @@ class ApparentDensity : public Simulation {
     const double area = cupLength_ * width_, cell = 2.0 * powder_.d50;
     const double surface = surfaceHeight(particles(), lo, hi, cell, 0.0);
     const bool tapped = tapsDone_ > 0;
-    const double tappedDensity = tapped && surface > 0.0 ? inCup.mass / (area * surface) : 0.0;
-    const double tappedFraction = tapped && surface > 0.0 ? inCup.solidVolume / (area * surface) : 0.0;
+    // the tapped volume: the cup's, less the drop of the surface since the strike, both surface
+    // heights measured the same way (so the method's offset from the rim cancels)
+    const double tappedVolume = area * (cupHeight_ - (struckSurface_ - surface));
+    const double tappedDensity = tapped ? inCup.mass / tappedVolume : 0.0;
+    const double tappedFraction = tapped ? inCup.solidVolume / tappedVolume : 0.0;
     s.set("phases_completed", phase_ == Phase::Done);
     s.set("particles_poured", pour_->count());
     s.set("mass_poured", pour_->mass());
@@ -150,9 +154,11 @@ class ApparentDensity : public Simulation {
     s.set("apparent_solid_fraction", apparent_.solidFraction());
     s.set("struck_surface_height", struckSurface_);
     s.set("taps_done", tapsDone_);
+    s.set("at_rest_after_last_tap", restAfterLastTap_);
     s.set("tap_peak_acceleration", 2.0 * M_PI * M_PI * tapFrequency_ * tapFrequency_ * tapAmplitude_);
     s.set("tapped_mass", inCup.mass);
     s.set("tapped_surface_height", surface);
+    s.set("tapped_volume", tapped ? tappedVolume : 0.0);
     s.set("tapped_density", tappedDensity);
     s.set("tapped_solid_fraction", tappedFraction);
     s.set("hausner_ratio", tapped ? hausnerRatio(tappedDensity, apparent_.density()) : 0.0);
@@ -169,8 +175,10 @@ class ApparentDensity : public Simulation {
               << apparent_.solidFraction() << ", " << apparent_.particles << " particles in the struck cup)\n";
     if (tapped)
       std::cout << "ApparentDensity: after " << tapsDone_ << " taps: tapped density " << tappedDensity
-                << " kg/m^3 (solid fraction " << tappedFraction << ", surface at " << surface * 1e6
-                << " um), Hausner ratio " << hausnerRatio(tappedDensity, apparent_.density()) << "\n";
+                << " kg/m^3 (solid fraction " << tappedFraction << ", the surface "
+                << (struckSurface_ - surface) * 1e6 << " um lower than after the strike), Hausner ratio " << hausnerRatio(tappedDensity, apparent_.density()) << "\n";
+    if (tapped && !restAfterLastTap_)
+      std::cout << "ApparentDensity: the powder was not at rest by --tap-settle-time-max after the last tap\n";
     if (phase_ != Phase::Done) std::cout << "ApparentDensity: --time-max ended the run in phase " << phase() << "\n";
   }
 
@@ -179,6 +187,7 @@ class ApparentDensity : public Simulation {
     w.put(phaseStart_);
     w.put(strikeStart_);
     w.put(tapsDone_);
+    w.put(std::uint64_t(restAfterLastTap_));
     w.put(apparent_.mass);
     w.put(apparent_.solidVolume);
     w.put(std::uint64_t(apparent_.particles));
@@ -190,6 +199,7 @@ class ApparentDensity : public Simulation {
     phaseStart_ = r.getDouble();
     strikeStart_ = r.getDouble();
     tapsDone_ = r.getUint();
+    restAfterLastTap_ = r.getUint() != 0;
     apparent_.mass = r.getDouble();
     apparent_.solidVolume = r.getDouble();
     apparent_.particles = r.getUint();
@@ -266,17 +276,17 @@ class ApparentDensity : public Simulation {
     if (!(width_ >= 2.0 * (powder_.dMax + 0.3 * powder_.dMin)))
       throw OptionError("option --width: the periodic width must be at least twice the largest diameter plus the "
                         "neighbour skin, i.e. >= " + std::to_string(2.0 * (powder_.dMax + 0.3 * powder_.dMin)) + " m");
-    if (!(cupLength_ >= 4.0 * powder_.dMax)) throw OptionError("option --cup-length: must be at least 4 --d-max");
-    if (!(cupHeight_ >= 4.0 * powder_.dMax)) throw OptionError("option --cup-height: must be at least 4 --d-max");
+    if (!(cupLength_ >= 4.0 * powder_.dMax)) throw OptionError("option --cup-length: must be at least 4 --d-max, i.e. >= " + std::to_string(4.0 * powder_.dMax) + " m");
+    if (!(cupHeight_ >= 4.0 * powder_.dMax)) throw OptionError("option --cup-height: must be at least 4 --d-max, i.e. >= " + std::to_string(4.0 * powder_.dMax) + " m");
     if (!(tapAmplitude_ < cupHeight_)) throw OptionError("option --tap-amplitude: must be below --cup-height");
   }
 
   PowderParameters powder_;
   double cupLength_ = 0.6e-3, cupHeight_ = 0.5e-3, width_ = 0.25e-3;
   double powderVolume_ = 0.055e-9, pourRate_ = 2e-9, pourGap_ = 0.2e-3, batchInterval_ = 1e-3;
-  double bladeSpeed_ = 0.05, tapAmplitude_ = 50e-6, tapFrequency_ = 200.0;
+  double bladeSpeed_ = 0.05, tapAmplitude_ = 20e-6, tapFrequency_ = 300.0;
   int taps_ = 10;
-  double restRatio_ = 1e-3, settleTimeMax_ = 0.05, tapSettleTimeMax_ = 0.01;
+  double restRatio_ = 1e-3, settleTimeMax_ = 0.03, tapSettleTimeMax_ = 0.01;
   std::vector<Wall*> cup_;
   ConvexPolyhedronWall* blade_ = nullptr;
   InsertionBoundary* pour_ = nullptr;
@@ -284,6 +294,7 @@ class ApparentDensity : public Simulation {
   Phase phase_ = Phase::Pour;
   double phaseStart_ = 0.0, strikeStart_ = 0.0, struckSurface_ = 0.0;
   std::uint64_t tapsDone_ = 0;
+  bool restAfterLastTap_ = false;  // else the surface was measured with the powder still moving
   Packing apparent_;
   std::vector<double> surfaceAfterTap_;
 };
