@@ -136,6 +136,19 @@ def main():
     expect_refusal(roller, out, TINY + ["--restart", damaged], "--restart", "damaged")
     expect_refusal(roller, out, TINY + ["--mu-s", "0.3", "--restart", restart], "--restart", "--mu-s")
     expect_refusal(roller, out, TINY + ["--tool-mu-s", "0.3", "--restart", restart], "--restart", "--tool-mu-s")
+    # the calibration drivers: their own options, and the powder options they share with spreading
+    heap = os.path.join(bin_dir, "Calibration/AngleOfRepose")
+    cup = os.path.join(bin_dir, "Calibration/ApparentDensity")
+    expect_refusal(heap, out, ["--fit-low", "1.5"], "--fit-low", "0 <= fit-low <= 1")
+    expect_refusal(heap, out, ["--fit-low", "0.8", "--fit-high", "0.3"], "--fit-low", "--fit-high")
+    expect_refusal(heap, out, ["--width", "0.1e-3"], "--width", "twice the largest diameter")
+    expect_refusal(heap, out, ["--base-mu-r", "-0.1"], "--base-mu-r", "0 <= base-mu-r <= 10")
+    expect_refusal(heap, out, ["--bond-number", "4", "--surface-energy", "1e-4"], "--bond-number", "--surface-energy")
+    expect_refusal(cup, out, ["--taps", "-1"], "--taps", "0 <= taps <= 100000")
+    expect_refusal(cup, out, ["--tap-amplitude", "0.6e-3"], "--tap-amplitude", "--cup-height")
+    expect_refusal(cup, out, ["--tap-frequency", "0"], "--tap-frequency", "0 < tap-frequency")
+    expect_refusal(cup, out, ["--cup-height", "0.2e-3"], "--cup-height", "--d-max")
+    expect_refusal(cup, out, ["--mu-s", "11"], "--mu-s", "0 <= mu-s <= 10")
     return 0
 
 

@@ -17,7 +17,8 @@ import sys
 
 DRIVERS = ["SelfTests/ParticleWallImpact", "SelfTests/ParticleParticleCollision", "SelfTests/SphereOnPlane",
            "Spreading/BladeSpreading", "Spreading/RollerSpreading", "Examples/BouncingBall",
-           "Examples/PouringOntoPlate", "Benchmarks/HeapBenchmark", "Benchmarks/ScalingBenchmark"]
+           "Examples/PouringOntoPlate", "Benchmarks/HeapBenchmark", "Benchmarks/ScalingBenchmark",
+           "Calibration/AngleOfRepose", "Calibration/ApparentDensity"]
 NOT_NUMBERS = ["abc", "nan", "NaN", "inf", "-inf", "1e999", "-1e999", "0x", "1,5", "", "1.2.3", "--", "1e", "+-1"]
 SKIPPED = {"help", "out", "config", "restart"}  # exercised separately
 
