@@ -190,7 +190,12 @@ add_test(NAME reproducible.AngleOfRepose
 add_test(NAME calibration.AngleOfReposeRisesWithFriction
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration_physics_test.py $<TARGET_FILE:AngleOfRepose>
                  ${CMAKE_CURRENT_BINARY_DIR}/calibration/angle-of-repose)
-# ApparentDensity on a tiny cup (0.35 x 0.17 mm, 0.32 mm deep, Bo 4, 3 taps; about 7 s of CPU).
-dpm_add_selftest(ApparentDensityTiny ApparentDensity --cup-length 0.35e-3 --cup-height 0.32e-3 --width 0.17e-3
-                 --powder-volume 0.013e-9 --pour-gap 0.1e-3 --blade-speed 0.1 --settle-time-max 0.015 --taps 3
-                 --bond-number 4)
+# ApparentDensity on a tiny cup (0.35 x 0.17 mm, 0.32 mm deep, Bo 4, 3 taps; about 7 s of CPU): the
+# stored reference, and killed after a restart file and resumed (the blade's and the taps' motion
+# are set again from the driver's state): bit-identical to the run never stopped.
+set(DPM_CUP_TINY --cup-length 0.35e-3 --cup-height 0.32e-3 --width 0.17e-3 --powder-volume 0.013e-9 --pour-gap 0.1e-3
+    --blade-speed 0.1 --settle-time-max 0.015 --taps 3 --bond-number 4)
+dpm_add_selftest(ApparentDensityTiny ApparentDensity ${DPM_CUP_TINY})
+add_test(NAME restart.ApparentDensityKilledAndResumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:ApparentDensity>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/ApparentDensity ${DPM_CUP_TINY})
