@@ -1,12 +1,14 @@
 // The calibration drivers' analysis (Analysis/Calibration/) against hand-computed cases: the
 // surface profile of known spheres, least-squares lines, the angles of a synthetic heap, the bulk
-// packing of a lattice, the surface height of columns, and the Hausner ratio.
+// packing of a lattice, the surface height of columns, the Hausner ratio, and the drivers' rest
+// criterion (kinetic energy over M g D50).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "Analysis/Calibration/HeapProfile.h"
 #include "Analysis/Calibration/PackingDensity.h"
+#include "Drivers/Calibration/RestCriterion.h"
 
 namespace dpm {
 namespace {
@@ -173,6 +175,18 @@ TEST(HausnerRatio, TappedOverApparent) {
   // a bed of spheres compacted from height 5 to 4 at the same mass: H = 5/4
   const double mass = 1e-6, area = 1e-6;
   EXPECT_DOUBLE_EQ(hausnerRatio(mass / (area * 4e-4), mass / (area * 5e-4)), 1.25);
+}
+
+TEST(RestCriterion, KineticEnergyOverMgD50) {
+  ParticleStore p;
+  const double r = 20e-6, rho = 4000.0, g = 9.81, d50 = 37e-6;
+  p.add(Vec3::Zero(), Vec3(3e-3, 0.0, -4e-3), r, rho, 0, Vec3(0.0, 100.0, 0.0));  // |v| = 5 mm/s
+  p.add(Vec3(1e-4, 0.0, 0.0), Vec3::Zero(), r, rho, 0);                          // at rest
+  const double m = rho * 4.0 / 3.0 * pi * r * r * r, inertia = 0.4 * m * r * r;
+  const double e = 0.5 * m * 25e-6 + 0.5 * inertia * 1e4;
+  EXPECT_NEAR(kineticEnergy(p), e, 1e-12 * e);
+  EXPECT_NEAR(kineticEnergyRatio(p, g, d50), e / (2.0 * m * g * d50), 1e-12);
+  EXPECT_EQ(kineticEnergyRatio(ParticleStore(), g, d50), 0.0);
 }
 
 }  // namespace
