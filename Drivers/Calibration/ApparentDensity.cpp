@@ -162,6 +162,10 @@ class ApparentDensity : public Simulation {
     s.set("tapped_density", tappedDensity);
     s.set("tapped_solid_fraction", tappedFraction);
     s.set("hausner_ratio", tapped ? hausnerRatio(tappedDensity, apparent_.density()) : 0.0);
+    const double tappedBulk = bulkSolidFraction();
+    s.set("bulk_solid_fraction_struck", struckBulk_);
+    s.set("bulk_solid_fraction_tapped", tapped ? tappedBulk : 0.0);
+    s.set("bulk_compaction_ratio", tapped && struckBulk_ > 0.0 ? tappedBulk / struckBulk_ : 0.0);
     if (Hdf5Writer* h5 = output()) {
       h5->setAttribute("/density", "apparent_density", apparent_.density());
       h5->setAttribute("/density", "apparent_solid_fraction", apparent_.solidFraction());
@@ -176,7 +180,9 @@ class ApparentDensity : public Simulation {
     if (tapped)
       std::cout << "ApparentDensity: after " << tapsDone_ << " taps: tapped density " << tappedDensity
                 << " kg/m^3 (solid fraction " << tappedFraction << ", the surface "
-                << (struckSurface_ - surface) * 1e6 << " um lower than after the strike), Hausner ratio " << hausnerRatio(tappedDensity, apparent_.density()) << "\n";
+                << (struckSurface_ - surface) * 1e6 << " um lower than after the strike), Hausner ratio "
+                << hausnerRatio(tappedDensity, apparent_.density()) << "; bulk solid fraction " << struckBulk_ << " -> "
+                << tappedBulk << "\n";
     if (tapped && !restAfterLastTap_)
       std::cout << "ApparentDensity: the powder was not at rest by --tap-settle-time-max after the last tap\n";
     if (phase_ != Phase::Done) std::cout << "ApparentDensity: --time-max ended the run in phase " << phase() << "\n";
@@ -192,6 +198,7 @@ class ApparentDensity : public Simulation {
     w.put(apparent_.solidVolume);
     w.put(std::uint64_t(apparent_.particles));
     w.put(struckSurface_);
+    w.put(struckBulk_);
     w.put(surfaceAfterTap_);
   }
   void readState(RestartReader& r) override {
@@ -205,6 +212,7 @@ class ApparentDensity : public Simulation {
     apparent_.particles = r.getUint();
     apparent_.volume = cupLength_ * width_ * cupHeight_;
     struckSurface_ = r.getDouble();
+    struckBulk_ = r.getDouble();
     r.get(surfaceAfterTap_);
     if (phase_ >= Phase::Strike) moveBlade();
     if (phase_ == Phase::Tap) moveCup(phaseStart_);
@@ -266,11 +274,19 @@ class ApparentDensity : public Simulation {
     const Vec3 lo(0.0, 0.0, -powder_.dMax), hi(cupLength_, width_, 10.0 * cupHeight_);
     return surfaceHeight(particles(), lo, hi, 2.0 * powder_.d50, 0.0);
   }
+  // the solid fraction inside the cup away from its walls and its surface (3 D50 from the side
+  // walls and the floor, 4 D50 below the rim): the bulk's compaction, whatever the surface does
+  double bulkSolidFraction() const {
+    const double m = 3.0 * powder_.d50;
+    return Packing::inBox(particles(), Vec3(m, 0.0, m), Vec3(cupLength_ - m, width_, cupHeight_ - 4.0 * powder_.d50))
+        .solidFraction();
+  }
   void measureApparent() {
     // the particles whose centres are in the struck cup (none is left above the rim's plane)
     apparent_ = Packing::inBox(particles(), Vec3(0.0, 0.0, -powder_.dMax), Vec3(cupLength_, width_, 10.0 * cupHeight_));
     apparent_.volume = cupLength_ * width_ * cupHeight_;
     struckSurface_ = currentSurface();
+    struckBulk_ = bulkSolidFraction();
   }
   void checkOptions() const {
     if (!(width_ >= 2.0 * (powder_.dMax + 0.3 * powder_.dMin)))
@@ -292,7 +308,7 @@ class ApparentDensity : public Simulation {
   InsertionBoundary* pour_ = nullptr;
   double fallTime_ = 0.0;
   Phase phase_ = Phase::Pour;
-  double phaseStart_ = 0.0, strikeStart_ = 0.0, struckSurface_ = 0.0;
+  double phaseStart_ = 0.0, strikeStart_ = 0.0, struckSurface_ = 0.0, struckBulk_ = 0.0;
   std::uint64_t tapsDone_ = 0;
   bool restAfterLastTap_ = false;  // else the surface was measured with the powder still moving
   Packing apparent_;

@@ -4,7 +4,7 @@ Hausner ratio (ApparentDensity) of the paper's powder for Bo_50 = 0, 4, 15 at tw
 the corners of the paper's Table 2 (mu_s 0.1 / mu_r 0.005, the paper's low pair, and mu_s 0.5 /
 mu_r 0.4), each driver on its default scene with --threads 1, at most --jobs runs at a time.
 Writes OUT/calibration_table.csv (one row per Bo and friction level) and prints it as a Markdown
-table; runs already finished in OUT are reused.
+table; runs already finished in OUT are reused (delete a run's folder to run it again).
 
 usage: calibration_table.py [--build BUILD] [--out OUT] [--jobs N]"""
 import argparse
@@ -19,7 +19,8 @@ BOND_NUMBERS = [0, 4, 15]
 FRICTION = [(0.1, 0.005), (0.5, 0.4)]
 COLUMNS = ["bond_number", "mu_s", "mu_r", "angle_of_repose_deg", "angle_left_deg", "angle_right_deg",
            "heap_height_d50", "heap_at_rest", "apparent_solid_fraction", "tapped_solid_fraction", "hausner_ratio",
-           "taps", "aor_wall_seconds", "density_wall_seconds"]
+           "bulk_solid_fraction_struck", "bulk_solid_fraction_tapped", "taps", "aor_wall_seconds",
+           "density_wall_seconds"]
 
 
 def run(driver, out, bo, mus, mur):
@@ -59,6 +60,8 @@ def main():
                      "apparent_solid_fraction": round(d["apparent_solid_fraction"], 4),
                      "tapped_solid_fraction": round(d["tapped_solid_fraction"], 4),
                      "hausner_ratio": round(d["hausner_ratio"], 4), "taps": d["taps_done"],
+                     "bulk_solid_fraction_struck": round(d["bulk_solid_fraction_struck"], 4),
+                     "bulk_solid_fraction_tapped": round(d["bulk_solid_fraction_tapped"], 4),
                      "aor_wall_seconds": round(a["wall_seconds"]), "density_wall_seconds": round(d["wall_seconds"])})
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.out, "calibration_table.csv")
@@ -67,12 +70,13 @@ def main():
         w.writeheader()
         w.writerows(rows)
     print("| Bo_50 | mu_s | mu_r | angle of repose (deg) | left / right | height (D50) | apparent phi | tapped phi | "
-          "Hausner ratio |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "Hausner ratio | bulk phi, struck -> tapped |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['bond_number']} | {r['mu_s']} | {r['mu_r']} | {r['angle_of_repose_deg']:.1f} | "
               f"{r['angle_left_deg']:.1f} / {r['angle_right_deg']:.1f} | {r['heap_height_d50']:.1f} | "
-              f"{r['apparent_solid_fraction']:.3f} | {r['tapped_solid_fraction']:.3f} | {r['hausner_ratio']:.3f} |")
+              f"{r['apparent_solid_fraction']:.3f} | {r['tapped_solid_fraction']:.3f} | {r['hausner_ratio']:.3f} | "
+              f"{r['bulk_solid_fraction_struck']:.3f} -> {r['bulk_solid_fraction_tapped']:.3f} |")
     print(f"wrote {path}")
 
 
