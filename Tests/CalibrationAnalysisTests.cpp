@@ -156,6 +156,22 @@ TEST(Packing, CubicLatticeHasSolidFractionPiOverSix) {
   EXPECT_EQ(Packing().density(), 0.0);
 }
 
+TEST(SlabSolidFraction, ExactCapVolumesOfACubicLattice) {
+  const double r = 10e-6;
+  const ParticleStore p = cubicLattice(3, 3, 3, r);  // layers of centres at r, 3r, 5r
+  // the whole lattice: pi / 6
+  EXPECT_NEAR(slabSolidFraction(p, 0.0, 6 * r, 6 * r, 0.0, 6 * r), pi / 6.0, 1e-12);
+  // the slab z in [r, 2r]: the upper half of each sphere of the first layer, 2/3 pi r^3, and nothing
+  // of the second (it starts at 2r): 9 half spheres over 6r x 6r x r
+  EXPECT_NEAR(slabSolidFraction(p, 0.0, 6 * r, 6 * r, r, 2 * r), 9.0 * (2.0 / 3.0) * pi / 36.0, 1e-12);
+  // z in [1.5r, 2.5r]: from the first layer t in [0.5r, r], from the second t in [-r, -0.5r]: each
+  // pi r^3 (0.5 - (1 - 0.125) / 3) = 5/24 pi r^3
+  EXPECT_NEAR(slabSolidFraction(p, 0.0, 6 * r, 6 * r, 1.5 * r, 2.5 * r), 18.0 * (5.0 / 24.0) * pi / 36.0, 1e-12);
+  // only the spheres whose centres lie in the x range count: one column of three of the lattice's
+  EXPECT_NEAR(slabSolidFraction(p, 0.0, 2 * r, 6 * r, 0.0, 6 * r), 9.0 * (4.0 / 3.0) * pi / (2 * 6 * 6.0), 1e-12);
+  EXPECT_THROW(slabSolidFraction(p, 0.0, 0.0, 6 * r, 0.0, r), std::invalid_argument);
+}
+
 TEST(SurfaceHeight, MeanOfTheColumnTopsWeightedByArea) {
   const double r = 10e-6;
   ParticleStore p = cubicLattice(2, 1, 3, r);  // two columns of three spheres: tops at 6r

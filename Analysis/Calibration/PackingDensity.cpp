@@ -27,6 +27,20 @@ Packing Packing::inBox(const ParticleStore& p, const Vec3& lo, const Vec3& hi) {
   return k;
 }
 
+double slabSolidFraction(const ParticleStore& p, double xLo, double xHi, double width, double zLo, double zHi) {
+  if (!(xHi > xLo && width > 0.0 && zHi > zLo)) throw std::invalid_argument("slabSolidFraction: need a slab of positive volume");
+  double volume = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec3& x = p.position[i];
+    if (x.x() < xLo || x.x() > xHi) continue;
+    const double r = p.radius[i], a = std::max(-r, zLo - x.z()), b = std::min(r, zHi - x.z());
+    if (b <= a) continue;
+    // pi times the integral of r^2 - t^2 over t in [a, b], t the height from the centre
+    volume += M_PI * (r * r * (b - a) - (b * b * b - a * a * a) / 3.0);
+  }
+  return volume / ((xHi - xLo) * width * (zHi - zLo));
+}
+
 double surfaceHeight(const ParticleStore& p, const Vec3& lo, const Vec3& hi, double cell, double floor) {
   if (!(cell > 0.0 && hi.x() > lo.x() && hi.y() > lo.y()))
     throw std::invalid_argument("surfaceHeight: need cell > 0 and a box of positive area");

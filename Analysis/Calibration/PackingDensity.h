@@ -17,6 +17,12 @@ struct Packing {
   static Packing inBox(const ParticleStore& p, const Vec3& lo, const Vec3& hi);
 };
 
+// The solid fraction of the slab z in [zLo, zHi] over the x range [xLo, xHi] and the width in y:
+// the exact volume of each sphere between the two planes (for the spheres whose centres lie in the
+// x range), over the slab's volume. Unlike counting whole spheres by their centres it is not
+// biased by the layering of centres near a wall.
+double slabSolidFraction(const ParticleStore& p, double xLo, double xHi, double width, double zLo, double zHi);
+
 // The surface height above `floor`: the mean, over a grid of square columns of side `cell` on
 // [lo.x, hi.x] x [lo.y, hi.y] (the last column of each axis may be narrower; each is weighted by its
 // area), of the highest particle top z_i + r_i among the particles whose centres lie in the column

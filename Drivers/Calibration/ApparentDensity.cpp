@@ -278,8 +278,7 @@ class ApparentDensity : public Simulation {
   // walls and the floor, 4 D50 below the rim): the bulk's compaction, whatever the surface does
   double bulkSolidFraction() const {
     const double m = 3.0 * powder_.d50;
-    return Packing::inBox(particles(), Vec3(m, 0.0, m), Vec3(cupLength_ - m, width_, cupHeight_ - 4.0 * powder_.d50))
-        .solidFraction();
+    return slabSolidFraction(particles(), m, cupLength_ - m, width_, m, cupHeight_ - 4.0 * powder_.d50);
   }
   void measureApparent() {
     // the particles whose centres are in the struck cup (none is left above the rim's plane)
