@@ -8,12 +8,20 @@
 #include <cmath>
 #include <memory>
 
+#include <type_traits>
+
 #include "Kernel/EnergyBudget.h"
 #include "Kernel/ForceTally.h"
+#include "Kernel/LinearPairPass.h"
 #include "Kernel/NeighbourList.h"
 #include "Kernel/ThreadPool.h"
+#include "Kernel/VectorPath.h"
 #include "Kernel/WallContacts.h"
 #include "Species/ContactLaw.h"
+#include "Species/LinearViscoelastic.h"
+#include "Species/ReversibleAdhesion.h"
+#include "Species/RollingFriction.h"
+#include "Species/SlidingFriction.h"
 #include "Species/SpeciesTable.h"
 
 namespace dpm {
@@ -133,6 +141,37 @@ inline void addCrossingShares(ParticleStore& p, const NeighbourList& nl, const P
   }
 }
 
+// Whether a law is one of the linear family that Kernel/LinearPairPass.h runs in vector lanes.
+template <class Law>
+constexpr bool linearFamily =
+    std::is_same_v<typename Law::NormalModel, LinearViscoelastic> &&
+    (std::is_same_v<typename Law::TangentialModel, NoSliding> ||
+     std::is_same_v<typename Law::TangentialModel, SlidingFriction>) &&
+    (std::is_same_v<typename Law::RollingModel, NoRolling> ||
+     std::is_same_v<typename Law::RollingModel, RollingFriction>) &&
+    (std::is_same_v<typename Law::CohesionModel, NoCohesion> ||
+     std::is_same_v<typename Law::CohesionModel, ReversibleAdhesion>);
+
+// Where the springs of a law's history lie, for the vector pass.
+template <class Law>
+PairSprings pairSprings(std::vector<typename Law::History>& history) {
+  using History = typename Law::History;
+  PairSprings s;
+  if constexpr (Law::hasHistory) {
+    static_assert(sizeof(History) % sizeof(double) == 0, "a history is read as doubles");
+    static const History layout{};
+    auto offset = [](const void* field) {
+      return std::size_t(static_cast<const char*>(field) - reinterpret_cast<const char*>(&layout)) / sizeof(double);
+    };
+    s.history = history.empty() ? nullptr : reinterpret_cast<double*>(history.data());
+    s.stride = sizeof(History) / sizeof(double);
+    s.slidingOffset = offset(&layout.tangential);
+    s.rollingOffset = offset(&layout.rolling);
+  }
+  (void)history;
+  return s;
+}
+
 // The pair pass, block by block in parallel. The forces on a particle are summed in one fixed
 // order, whatever the number of threads: its share of each pair with a lower slot of its own
 // block (ascending), its own pairs (partners ascending), then (after the walls) its shares of the
@@ -141,6 +180,12 @@ template <class Law>
 void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typename Law::History>& history,
                    const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
                    ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
+#if DPM_HAS_AVX2
+  if constexpr (linearFamily<Law>)
+    if (vectorPath() == VectorPath::avx2)
+      return addLinearPairForcesAvx2<Law::sliding, Law::rolling, Law::adhesion>(
+          p, nl, pairSprings<Law>(history), table, box, dt, dissipation, tally, scratch, pool);
+#endif
   const std::size_t n = p.size(), ns = table.size(), blockSize = nl.blockSize();
   const PairParameters* pairs = table.pairData();
   sizeBuffer(scratch.shares, nl.crossingPairs());

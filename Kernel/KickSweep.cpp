@@ -1,12 +1,10 @@
 #include "Kernel/KickSweep.h"
 
 #include <algorithm>
-#include <cstdlib>
-#include <cstring>
-#include <stdexcept>
 
-#if defined(__x86_64__) && defined(__GNUC__)
-#define DPM_KICK_AVX2 1
+#include "Kernel/Avx2.h"
+#include "Kernel/VectorPath.h"
+#if DPM_HAS_AVX2
 #include <immintrin.h>
 #endif
 
@@ -29,8 +27,7 @@ void secondHalfScalar(const KickArrays& a, ParticleStore& p, const NeighbourList
   }
 }
 
-#ifdef DPM_KICK_AVX2
-#define DPM_AVX2 __attribute__((target("avx2")))
+#if DPM_HAS_AVX2
 
 // The Vec3s of 4 consecutive slots as they lie in memory (12 doubles from p) in three registers:
 // [x0 y0 z0 x1], [y1 z1 x2 y2], [z2 x3 y3 z3]. Component-wise arithmetic works on these as on the
@@ -160,47 +157,19 @@ DPM_AVX2 void secondHalfAvx2(const KickArrays& arrays, const NeighbourList& nl, 
 }
 #endif
 
-KickPath initialPath() {
-  const char* choice = std::getenv("DPM_KICK");
-  if (choice && std::strcmp(choice, "scalar") == 0) return KickPath::scalar;
-  return kickPathAvailable(KickPath::avx2) ? KickPath::avx2 : KickPath::scalar;
-}
-
-KickPath& currentPath() {
-  static KickPath path = initialPath();
-  return path;
-}
-
 }  // namespace
 
-bool kickPathAvailable(KickPath path) {
-  if (path == KickPath::scalar) return true;
-#ifdef DPM_KICK_AVX2
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-
-KickPath kickPath() { return currentPath(); }
-
-void setKickPath(KickPath path) {
-  if (!kickPathAvailable(path)) throw std::invalid_argument("this CPU has no AVX2 for the kick sweeps");
-  currentPath() = path;
-}
-
 void firstHalfSweep(const KickArrays& a, std::size_t first, std::size_t last, double dt, const Vec3& gravity) {
-#ifdef DPM_KICK_AVX2
-  if (currentPath() == KickPath::avx2) return firstHalfAvx2(a, first, last, dt, gravity);
+#if DPM_HAS_AVX2
+  if (vectorPath() == VectorPath::avx2) return firstHalfAvx2(a, first, last, dt, gravity);
 #endif
   firstHalfScalar(a, first, last, dt, gravity);
 }
 
 void secondHalfSweep(const KickArrays& a, ParticleStore& p, const NeighbourList& nl, const PairPassScratch& scratch,
                      bool torques, std::size_t first, std::size_t last, double dt) {
-#ifdef DPM_KICK_AVX2
-  if (currentPath() == KickPath::avx2) return secondHalfAvx2(a, nl, scratch, torques, first, last, dt);
+#if DPM_HAS_AVX2
+  if (vectorPath() == VectorPath::avx2) return secondHalfAvx2(a, nl, scratch, torques, first, last, dt);
 #endif
   secondHalfScalar(a, p, nl, scratch, torques, first, last, dt);
 }

@@ -68,20 +68,12 @@ inline void driftAndReset(const KickArrays& a, std::size_t i, double dt, const V
 }
 }  // namespace kick
 
-// The sweeps of slots [first, last) of a step without external forces, on the path kickPath()
-// gives.
+// The sweeps of slots [first, last) of a step without external forces, on the path vectorPath()
+// gives (Kernel/VectorPath.h).
 // First: half-kick with the old forces, drift, reset of the forces.
 void firstHalfSweep(const KickArrays& a, std::size_t first, std::size_t last, double dt, const Vec3& gravity);
 // Second: the crossing pairs' shares (ascending, see addCrossingShares), then the half-kick.
 void secondHalfSweep(const KickArrays& a, ParticleStore& p, const NeighbourList& nl, const PairPassScratch& scratch,
                      bool torques, std::size_t first, std::size_t last, double dt);
-
-// The sweeps run 4 slots at a time with AVX2 where the CPU has it (each lane doing the scalar
-// arithmetic, in the same order), else one at a time. The environment variable DPM_KICK=scalar
-// chooses the scalar path (to compare the two); setKickPath does so for tests.
-enum class KickPath { scalar, avx2 };
-bool kickPathAvailable(KickPath path);
-KickPath kickPath();
-void setKickPath(KickPath path);  // std::invalid_argument when this CPU has no such path
 
 }  // namespace dpm

@@ -53,6 +53,7 @@ dpm_add_unit_test(BoundaryTests BoundaryTests.cpp)
 dpm_add_unit_test(KernelPhysicsTests KernelPhysicsTests.cpp)
 dpm_add_unit_test(KernelBookkeepingTests KernelBookkeepingTests.cpp)
 dpm_add_unit_test(KickSweepTests KickSweepTests.cpp)
+dpm_add_unit_test(LinearPairPassTests LinearPairPassTests.cpp)
 dpm_add_unit_test(WallTests WallTests.cpp)
 
 # The spreading drivers on a tiny scene (about 400 particles, seconds): self-tests against stored

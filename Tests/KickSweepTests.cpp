@@ -6,6 +6,7 @@
 #include <random>
 
 #include "Kernel/KickSweep.h"
+#include "Kernel/VectorPath.h"
 #include "TestScene.h"
 
 namespace {
@@ -93,9 +94,9 @@ void expectSameBits(const State& a, const State& b, const char* what) {
 
 // Runs both sweeps on `path` over ranges of every alignment and length (the vector path's
 // remainders included) and compares with the reference code, bit for bit.
-void checkPath(KickPath path) {
-  const KickPath before = kickPath();
-  setKickPath(path);
+void checkPath(VectorPath path) {
+  const VectorPath before = vectorPath();
+  setVectorPath(path);
   const double dt = 2.4e-7;
   const Vec3 g(0.3, -1.7, -9.80665);
   for (unsigned seed = 1; seed <= 3; ++seed) {
@@ -114,25 +115,25 @@ void checkPath(KickPath path) {
                           first, last, dt);
           expectSameBits(again, referenceAgain, "second half");
           if (::testing::Test::HasFailure()) {
-            setKickPath(before);
+            setVectorPath(before);
             FAIL() << "first slot " << first << ", last " << last << ", seed " << seed << ", torques " << torques;
           }
         }
   }
-  setKickPath(before);
+  setVectorPath(before);
 }
 
-TEST(KickSweep, ScalarPathGivesTheBitsOfThePerParticleCode) { checkPath(KickPath::scalar); }
+TEST(KickSweep, ScalarPathGivesTheBitsOfThePerParticleCode) { checkPath(VectorPath::scalar); }
 
 TEST(KickSweep, VectorPathGivesTheBitsOfThePerParticleCode) {
-  if (!kickPathAvailable(KickPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
-  EXPECT_EQ(kickPath(), std::getenv("DPM_KICK") ? kickPath() : KickPath::avx2);  // chosen by default
-  checkPath(KickPath::avx2);
+  if (!vectorPathAvailable(VectorPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  EXPECT_EQ(vectorPath(), std::getenv("DPM_VECTOR") ? vectorPath() : VectorPath::avx2);  // chosen by default
+  checkPath(VectorPath::avx2);
 }
 
 TEST(KickSweep, RefusesAPathTheCpuDoesNotHave) {
-  if (kickPathAvailable(KickPath::avx2)) GTEST_SKIP() << "this CPU has AVX2";
-  EXPECT_THROW(setKickPath(KickPath::avx2), std::invalid_argument);
+  if (vectorPathAvailable(VectorPath::avx2)) GTEST_SKIP() << "this CPU has AVX2";
+  EXPECT_THROW(setVectorPath(VectorPath::avx2), std::invalid_argument);
 }
 
 // A whole run with all effects (friction, rolling, adhesion, a wall, pairs crossing blocks) on the
@@ -144,9 +145,9 @@ struct RunResult {
   EnergyBudget e;
   std::size_t crossingPairs;
 };
-RunResult runOn(KickPath path) {
-  const KickPath before = kickPath();
-  setKickPath(path);
+RunResult runOn(VectorPath path) {
+  const VectorPath before = vectorPath();
+  setVectorPath(path);
   test::Scene scene;
   scene.setup = [](test::Scene& s) {
     SpeciesParameters sp = test::makeSpecies(5e-6, 0.5, 9e-12, 0.5, 0.1, 4e-4);
@@ -161,15 +162,15 @@ RunResult runOn(KickPath path) {
                             Vec3(0.3 * jitter(rng), 0.3 * jitter(rng), 0.3 * jitter(rng) - 0.2), radius(rng), sp.density, 0,
                             Vec3(1e3 * jitter(rng), 1e3 * jitter(rng), 1e3 * jitter(rng)));
   };
-  scene.run(path == KickPath::scalar ? "kick-scalar" : "kick-vector", 3e-4, {"--time-step", "2e-8"});
-  setKickPath(before);
+  scene.run(path == VectorPath::scalar ? "kick-scalar" : "kick-vector", 3e-4, {"--time-step", "2e-8"});
+  setVectorPath(before);
   return {scene.particles().position, scene.particles().velocity, scene.particles().angularVelocity, scene.energy(),
           scene.neighbourList().crossingPairs()};
 }
 
 TEST(KickSweep, ScalarAndVectorRunsAreBitIdentical) {
-  if (!kickPathAvailable(KickPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
-  const RunResult scalar = runOn(KickPath::scalar), vector = runOn(KickPath::avx2);
+  if (!vectorPathAvailable(VectorPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  const RunResult scalar = runOn(VectorPath::scalar), vector = runOn(VectorPath::avx2);
   ASSERT_EQ(scalar.x.size(), 1080u);
   EXPECT_GT(scalar.crossingPairs, 0u);
   EXPECT_TRUE(sameBits(scalar.x, vector.x));
