@@ -122,7 +122,6 @@ struct LinearPairPass {
   ParticleStore& p;
   const NeighbourList& nl;
   const PairSprings& springs;
-  const SpeciesTable& table;
   const PeriodicBox& box;
   double dt;
 
@@ -402,7 +401,7 @@ void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const Pa
   const PairParameters* pairs = table.pairData();
   sizeBuffer(scratch.shares, nl.crossingPairs());
   scratch.tallies.assign(std::size_t(pool.size()), tally);
-  const LinearPairPass<Sliding, Rolling, Adhesion> pass{p, nl, springs, table, box, dt};
+  const LinearPairPass<Sliding, Rolling, Adhesion> pass{p, nl, springs, box, dt};
   pool.parallelFor(nl.blocks(), 1, [&](std::size_t firstBlock, std::size_t lastBlock, int worker) {
     const std::size_t firstSlot = std::min(n, firstBlock * blockSize), lastSlot = std::min(n, lastBlock * blockSize);
     pass.slots(firstSlot, lastSlot, pairs, ns, scratch, dissipation, scratch.tallies[std::size_t(worker)]);
