@@ -1,4 +1,4 @@
-add_library(dpm_spreading STATIC SpreadingParameters.cpp SpreadingSimulation.cpp SpreadingState.cpp)
+add_library(dpm_spreading STATIC PowderParameters.cpp SpreadingParameters.cpp SpreadingSimulation.cpp SpreadingState.cpp)
 target_link_libraries(dpm_spreading PUBLIC dpm_kernel dpm_analysis)
 dpm_add_driver(BladeSpreading BladeSpreading.cpp)
 target_link_libraries(BladeSpreading PRIVATE dpm_spreading)
