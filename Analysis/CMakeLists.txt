@@ -6,3 +6,7 @@ target_link_libraries(dpm_analysis PUBLIC dpm_kernel)
 # Fits the paper's master curve cv(MF) to a set of runs' summary.json files (a tool, not a driver).
 add_executable(FitMasterCurve Spreading/FitMasterCurve.cpp)
 target_link_libraries(FitMasterCurve PRIVATE dpm_analysis)
+
+# The free surface and dynamic angle of repose in a rotating drum (Drum/; the RotatingDrum driver).
+add_library(dpm_analysis_drum STATIC Drum/DrumSurface.cpp)
+target_link_libraries(dpm_analysis_drum PUBLIC dpm_analysis)
