@@ -41,13 +41,13 @@ def expect_refusal(driver, out, args, *needles):
 
 def bad_input(driver, out_dir):
     out = os.path.join(out_dir, "refused")
-    expect_refusal(driver, out, ["--rpm", "0"], "--rpm", "(0, 10000]")
+    expect_refusal(driver, out, ["--rpm", "0"], "--rpm", "0 < rpm <= 10000")
     expect_refusal(driver, out, ["--rpm", "-5"], "--rpm")
-    expect_refusal(driver, out, ["--rpm-list", "10,abc"], "--rpm-list", "'abc'", "(0, 10000]")
+    expect_refusal(driver, out, ["--rpm-list", "10,abc"], "--rpm-list", "'abc'", "0 < rpm <= 10000")
     expect_refusal(driver, out, ["--rpm-list", "10,0"], "--rpm-list", "'0'")
     expect_refusal(driver, out, ["--rpm-list", "10,"], "--rpm-list")
     expect_refusal(driver, out, ["--rpm", "10", "--rpm-list", "10,20"], "--rpm and --rpm-list")
-    expect_refusal(driver, out, ["--fill", "0.7"], "--fill", "(0, 0.55]")
+    expect_refusal(driver, out, ["--fill", "0.7"], "--fill", "0 < fill <= 0.55")
     expect_refusal(driver, out, ["--fill", "0"], "--fill")
     expect_refusal(driver, out, ["--drum-width", "0.1e-3"], "--drum-width")
     expect_refusal(driver, out, ["--drum-radius", "0.2e-3"], "--drum-radius")

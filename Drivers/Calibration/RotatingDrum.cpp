@@ -47,7 +47,7 @@ std::vector<double> RotatingDrum::parseRpmList(const std::string& list) {
   std::vector<double> out;
   std::stringstream in(list);
   std::string item;
-  const std::string allowed = "a comma-separated list of speeds, each in (0, " + text(maxRpm) + "] rpm";
+  const std::string allowed = "a comma-separated list of speeds, each 0 < rpm <= " + std::to_string(int(maxRpm));
   while (std::getline(in, item, ',')) {
     std::size_t used = 0;
     double v = 0.0;
