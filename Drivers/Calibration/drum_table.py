@@ -14,7 +14,7 @@ import os
 import subprocess
 import sys
 
-SCENE = ["--drum-radius", "0.35e-3", "--drum-width", "0.17e-3", "--fill", "0.4",
+SCENE = ["--drum-radius", "0.4e-3", "--drum-width", "0.17e-3", "--fill", "0.4",
          "--startup-revolutions", "0.05", "--measure-revolutions", "0.15", "--samples", "8",
          "--settle-time-max", "0.04"]
 FRICTION = [(0.1, 0.01), (0.5, 0.4)]
@@ -38,7 +38,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--build", default=os.path.join(here, "..", "..", "build"))
     parser.add_argument("--out", default="out/drum-table")
-    parser.add_argument("--rpm", type=float, default=160.0)
+    parser.add_argument("--rpm", type=float, default=150.0)
     parser.add_argument("--markdown")
     parser.add_argument("--reuse", action="store_true")
     args = parser.parse_args()
