@@ -9,12 +9,17 @@
 
 namespace dpm {
 
-// The layer volume: x in [xMin, xMax], the whole periodic width in y, z in [0, height]
-// (the gap). A particle belongs to the layer when its centre is inside.
+// The layer volume: x in [xMin, xMax], the whole periodic width in y, z in [zBottom, zBottom +
+// height] (the paper's layer: z in [0, gap]; a later layer of a multi-layer bed lies higher).
+// A particle belongs to the layer when its centre is inside.
 struct LayerVolume {
   double xMin, xMax, width, height;
+  double zBottom = 0.0;
+  double zTop() const { return zBottom + height; }
   double volume() const { return (xMax - xMin) * width * height; }
-  bool contains(const Vec3& x) const { return x.x() >= xMin && x.x() <= xMax && x.z() >= 0.0 && x.z() <= height; }
+  bool contains(const Vec3& x) const {
+    return x.x() >= xMin && x.x() <= xMax && x.z() >= zBottom && x.z() <= zTop();
+  }
 };
 
 struct LayerMetrics {

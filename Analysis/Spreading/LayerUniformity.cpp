@@ -58,7 +58,7 @@ LayerUniformity LayerUniformity::measure(const ParticleStore& p, const PeriodicB
   if (!(layer.xMax > layer.xMin) || !(layer.width > 0.0) || !(layer.height > 0.0))
     throw std::invalid_argument("LayerUniformity: the layer region is empty");
   const std::size_t n = std::size_t(settings.grid);
-  const CgGrid grid{Vec3(layer.xMin, 0.0, 0.0), Vec3(layer.xMax, layer.width, layer.height), {n, n, 1}};
+  const CgGrid grid{Vec3(layer.xMin, 0.0, layer.zBottom), Vec3(layer.xMax, layer.width, layer.zTop()), {n, n, 1}};
   LayerUniformity u;
   u.settings = settings;
   u.x = grid.coordinates(0);

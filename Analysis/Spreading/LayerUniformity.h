@@ -1,6 +1,6 @@
 #pragma once
 // Layer uniformity (paper, section 2.5.2): the depth-averaged solid volume fraction phi_bar(x, y)
-// over z in [0, H] on an nx x ny grid of cell centres covering the layer region x in
+// over the layer's z range (the paper: [0, H]) on an nx x ny grid of cell centres covering the layer region x in
 // [layer-x-min, layer-x-max], y in [0, width], and its coefficient of variation cv = sigma / mu.
 #include <cstddef>
 #include <string>

@@ -59,7 +59,8 @@ void SpreadingSimulation::setupInitialConditions() {
   fallTime_ = std::sqrt(2.0 * insertionHeight_ / -gravity().z());
   setImpactSpeed(std::max(s.toolSpeed, -gravity().z() * fallTime_));  // the Hertz time step's speed
   const std::size_t firstToolWall = walls().size();
-  addTool();
+  tool_ = makeTool();
+  tool_->add(*this, s);
   for (std::size_t w = firstToolWall; w < walls().size(); ++w) walls()[w]->species = tool;  // every wall of the tool
 }
 
@@ -81,18 +82,18 @@ void SpreadingSimulation::actionsAfterTimeStep() {
       const bool fallen = t >= fallTime_;
       const double v = fallen ? rmsSpeed() : 0.0;
       if (fallen) noteSpeed(t, v);
-      if ((fallen && v < scene_.settleSpeed) || t >= scene_.settleTimeMax) {
+      if ((fallen && v < scene_.settleSpeed) || t - settleStart_ >= scene_.settleTimeMax) {
         spreadStart_ = t;
-        startTool(t);
+        tool_->start(t);
         phase_ = Phase::Spread;
         first_ = anchor_ = middle_ = latest_ = SpeedSample();
       }
       break;
     }
     case Phase::Spread:
-      if (t >= spreadStart_ + toolTravel() / scene_.toolSpeed) {
+      if (t >= spreadStart_ + tool_->travel() / scene_.toolSpeed) {
         spreadEnd_ = t;
-        stopTool();
+        tool_->stop();
         phase_ = Phase::Relax;
       }
       break;
@@ -102,6 +103,7 @@ void SpreadingSimulation::actionsAfterTimeStep() {
       if (v < scene_.staticSpeed || t >= spreadEnd_ + scene_.relaxTimeMax) {
         relaxEnd_ = t;
         phase_ = Phase::Done;
+        layerAtRest(t);
       }
       break;
     }
@@ -144,11 +146,11 @@ double SpreadingSimulation::expectedEndTime() const {
   // most its cap), spread after the tool's travel, relax when the speed has decayed (at most its
   // cap, which is also the estimate until the relax phase begins)
   const SpreadingParameters& s = scene_;
-  const double travel = toolTravel() / s.toolSpeed;
+  const double travel = tool_->travel() / s.toolSpeed, settleCap = settleStart_ + s.settleTimeMax;
   switch (phase_) {
     case Phase::Settle: {
-      const double settled = anchor_.t < 0.0 ? std::max(time(), fallTime_) : decayEnd(s.settleSpeed, s.settleTimeMax);
-      return std::max(time(), std::min(settled, s.settleTimeMax)) + travel + s.relaxTimeMax;
+      const double settled = anchor_.t < 0.0 ? std::max(time(), fallTime_) : decayEnd(s.settleSpeed, settleCap);
+      return std::max(time(), std::min(settled, settleCap)) + travel + s.relaxTimeMax;
     }
     case Phase::Spread: return spreadStart_ + travel + s.relaxTimeMax;
     case Phase::Relax: return std::max(time(), decayEnd(s.staticSpeed, spreadEnd_ + s.relaxTimeMax));
@@ -156,13 +158,25 @@ double SpreadingSimulation::expectedEndTime() const {
   }
 }
 
-void SpreadingSimulation::actionsAfterSolve() {
+void SpreadingSimulation::beginNextSpread(double t, double fallDuration) {
+  phase_ = Phase::Settle;
+  settleStart_ = t;
+  fallTime_ = t + fallDuration;
+  spreadStart_ = spreadEnd_ = relaxEnd_ = -1.0;
+  first_ = anchor_ = middle_ = latest_ = SpeedSample();
+}
+
+void SpreadingSimulation::noteInserted(const FillResult& r, std::size_t first) {
+  inserted_ += r.inserted;
+  insertedMass_ += r.mass;
+  insertedVolume_ += r.volume;
+  for (std::size_t i = first; i < particles().size(); ++i) insertedDiameters_.push_back(2.0 * particles().radius[i]);
+}
+
+void SpreadingSimulation::writeSceneSummary(JsonObject& j) const {
   const SpreadingParameters& s = scene_;
   const LayerVolume layer{s.layerXMin, s.layerXMax, s.width, s.gap};
-  const LayerMetrics m = LayerMetrics::measure(particles(), layer, s.density, psd_->classEdges(s.sizeClasses),
-                                               insertedDiameters_);
-  JsonObject& j = summary();
-  j.set("tool", toolName());
+  j.set("tool", tool_->name());
   j.set("surface_energy", s.surfaceEnergy);
   j.set("bond_number", 9.0 * s.surfaceEnergy / (4.0 * s.density * s.d50 * s.d50 * -gravity().z()));
   j.set("particles_inserted", inserted_);
@@ -174,6 +188,15 @@ void SpreadingSimulation::actionsAfterSolve() {
   j.set("layer_x_min", s.layerXMin);
   j.set("layer_x_max", s.layerXMax);
   j.set("layer_volume", layer.volume());
+}
+
+void SpreadingSimulation::actionsAfterSolve() {
+  const SpreadingParameters& s = scene_;
+  const LayerVolume layer{s.layerXMin, s.layerXMax, s.width, s.gap};
+  const LayerMetrics m = LayerMetrics::measure(particles(), layer, s.density, psd_->classEdges(s.sizeClasses),
+                                               insertedDiameters_);
+  JsonObject& j = summary();
+  writeSceneSummary(j);
   j.set("settle_end_time", spreadStart_);
   j.set("spread_end_time", spreadEnd_);
   j.set("relax_end_time", relaxEnd_);
@@ -206,12 +229,12 @@ void SpreadingSimulation::actionsAfterSolve() {
     h5->setAttribute("/layer", "layer_x_max", s.layerXMax);
     // The tool at the end of the run and its motion (at rest before start_time and after
     // stop_time, along +x at speed between them; -1: it never started), for figures.
-    h5->setAttribute("/tool", "name", toolName());
+    h5->setAttribute("/tool", "name", tool_->name());
     h5->setAttribute("/tool", "time", time());
     h5->setAttribute("/tool", "speed", s.toolSpeed);
     h5->setAttribute("/tool", "start_time", spreadStart_);
-    h5->setAttribute("/tool", "stop_time", spreadStart_ >= 0.0 ? spreadStart_ + toolTravel() / s.toolSpeed : -1.0);
-    writeTool(*h5, "/tool");
+    h5->setAttribute("/tool", "stop_time", spreadStart_ >= 0.0 ? spreadStart_ + tool_->travel() / s.toolSpeed : -1.0);
+    tool_->write(*h5, "/tool");
   }
   std::printf("%s: MF = %.2f %% (layer x in [%.3g, %.3g] m, z < %.3g m), %zu inserted, %zu retained, %zu deleted\n",
               driverName().c_str(), 100.0 * m.massFraction, s.layerXMin, s.layerXMax, s.gap, inserted_,

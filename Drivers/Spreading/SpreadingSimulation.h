@@ -1,14 +1,16 @@
 #pragma once
 // What the blade and the roller experiments share: the scene (substrate, periodic bed, deletion
 // plane, heap inserted from the PSD), the phases (settle, spread, relax) and the layer analysis.
-// A tool is added by the derived driver.
+// The tool (Drivers/Spreading/SpreadingTool.h) is made by the derived driver.
 #include <memory>
 #include <string>
 
 #include "Analysis/Spreading/LayerMetrics.h"
 #include "Analysis/Spreading/LayerUniformity.h"
-#include "Drivers/Spreading/SpreadingParameters.h"
 #include "Boundaries/ParticleSizeDistribution.h"
+#include "Boundaries/RandomFill.h"
+#include "Drivers/Spreading/SpreadingParameters.h"
+#include "Drivers/Spreading/SpreadingTool.h"
 #include "Kernel/Simulation.h"
 
 namespace dpm {
@@ -21,16 +23,12 @@ class SpreadingSimulation : public Simulation {
   const SpreadingParameters& scene() const { return scene_; }
 
  protected:
-  // The tool: created behind the heap (its front at heap-x-min) at rest, and started at time t.
-  virtual void addTool() = 0;
-  virtual void startTool(double t) = 0;
-  // Called once the tool has travelled toolTravel() (its translation stops by itself).
-  virtual void stopTool() {}
-  // Distance the tool travels: it stops once it has swept the bed up to the deletion plane.
-  virtual double toolTravel() const = 0;
-  virtual std::string toolName() const = 0;
-  // The tool's shape and where it is now, as attributes of `group` in run.h5 (for figures).
-  virtual void writeTool(Hdf5Writer& /*h5*/, const std::string& /*group*/) const {}
+  // The driver's tool (blade or roller), made once the options are known.
+  virtual std::unique_ptr<SpreadingTool> makeTool() const = 0;
+  // Called at the step at which the layer has come to rest (the phase is then Done).
+  virtual void layerAtRest(double /*t*/) {}
+  // Sets the tool's motion again after a restart file was read (the state is complete then).
+  virtual void restoreTool();
 
   void addOptions(Options& o) override;
   void setupInitialConditions() override;
@@ -41,6 +39,29 @@ class SpreadingSimulation : public Simulation {
   void writeState(RestartWriter& w) const override;
   void readState(RestartReader& r) override;
   double expectedEndTime() const override;
+
+  // For drivers that spread again: begins a new settle phase at time t for powder that needs
+  // fallDuration to fall (the settle cap --settle-time-max counts from t), the tool at rest.
+  void beginNextSpread(double t, double fallDuration);
+  // Counts particles inserted after the first heap (slots [first, end) of the store).
+  void noteInserted(const FillResult& r, std::size_t first);
+  // The keys every spreading run reports: tool, cohesion, what was inserted and deleted, the
+  // layer region (written first into summary.json).
+  void writeSceneSummary(JsonObject& j) const;
+  // The phase boundaries of the current spread: tool start (-1 before), stop, layer at rest.
+  double spreadStartTime() const { return spreadStart_; }
+  double spreadEndTime() const { return spreadEnd_; }
+  double relaxEndTime() const { return relaxEnd_; }
+  // When the current settle phase began (0 for the first heap; not in the base's restart state,
+  // whose format stays that of the single-spread drivers: a driver that spreads again keeps it).
+  double settleStartTime() const { return settleStart_; }
+  void restoreSettleStart(double t) { settleStart_ = t; }
+  std::size_t particlesDeleted() const { return deletion_->count(); }
+  const ParticleSizeDistribution& sizeDistribution() const { return *psd_; }
+  const std::vector<double>& insertedDiameters() const { return insertedDiameters_; }
+  std::uint32_t powderSpecies() const { return 0; }
+  SpreadingTool& tool() { return *tool_; }
+  const SpreadingTool& tool() const { return *tool_; }
 
   SpreadingParameters scene_;
   CgSettings cg_;  // coarse-graining of the layer (--cg-width, --cg-cutoff, --cg-grid, --cg-bins)
@@ -59,8 +80,11 @@ class SpreadingSimulation : public Simulation {
   SpeedSample first_, anchor_, middle_, latest_;
 
   std::unique_ptr<ParticleSizeDistribution> psd_;
+  std::unique_ptr<SpreadingTool> tool_;
   Phase phase_ = Phase::Settle;
-  double fallTime_ = 0.0, spreadStart_ = -1.0, spreadEnd_ = -1.0, relaxEnd_ = -1.0;
+  // settleStart_: when the current settle phase began (0 for the first heap); fallTime_: the time
+  // at which its powder has fallen
+  double settleStart_ = 0.0, fallTime_ = 0.0, spreadStart_ = -1.0, spreadEnd_ = -1.0, relaxEnd_ = -1.0;
   std::size_t inserted_ = 0;
   double insertedMass_ = 0.0, insertedVolume_ = 0.0, insertionHeight_ = 0.0;
   std::vector<double> insertedDiameters_;

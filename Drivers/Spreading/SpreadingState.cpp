@@ -20,8 +20,12 @@ void SpreadingSimulation::readState(RestartReader& r) {
     *v = r.getDouble();
   inserted_ = r.getUint();
   r.get(insertedDiameters_);
-  if (phase_ != Phase::Settle) startTool(spreadStart_);
-  if (phase_ == Phase::Relax || phase_ == Phase::Done) stopTool();
+  restoreTool();
+}
+
+void SpreadingSimulation::restoreTool() {
+  if (phase_ != Phase::Settle) tool_->start(spreadStart_);
+  if (phase_ == Phase::Relax || phase_ == Phase::Done) tool_->stop();
 }
 
 }  // namespace dpm
