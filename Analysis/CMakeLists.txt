@@ -1,6 +1,6 @@
 # General coarse graining here; the spreading layer's metrics (MF, uniformity, master curve) in Spreading/.
 add_library(dpm_analysis STATIC CoarseGraining.cpp Spreading/LayerMetrics.cpp Spreading/LayerUniformity.cpp
-            Spreading/MasterCurveFit.cpp)
+            Spreading/MasterCurveFit.cpp Spreading/SlabSolidFraction.cpp)
 target_link_libraries(dpm_analysis PUBLIC dpm_kernel)
 
 # Fits the paper's master curve cv(MF) to a set of runs' summary.json files (a tool, not a driver).
