@@ -68,6 +68,8 @@ dpm_add_unit_test(CoarseGrainingTests CoarseGrainingTests.cpp)
 target_link_libraries(CoarseGrainingTests PRIVATE dpm_analysis)
 dpm_add_unit_test(LayerUniformityTests LayerUniformityTests.cpp)
 target_link_libraries(LayerUniformityTests PRIVATE dpm_analysis)
+dpm_add_unit_test(SlabSolidFractionTests SlabSolidFractionTests.cpp)
+target_link_libraries(SlabSolidFractionTests PRIVATE dpm_analysis)
 
 # The powder's friction against the tool and the substrate (--tool-mu-*, --substrate-mu-*): the pair
 # constants of the real drivers (unit test), and short blade runs (Tests/wall_friction_test.py):
@@ -80,6 +82,24 @@ foreach(case same-or-different frictionless-powder)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/wall_friction_test.py $<TARGET_FILE:BladeSpreading>
                    ${CMAKE_CURRENT_BINARY_DIR}/wallfriction ${case})
 endforeach()
+
+# Multi-layer spreading (docs/multilayer.md): two blade layers on the tiny scene against a stored
+# reference (about 15 s); its first layer against a single BladeSpreading run with the same options,
+# bit for bit (about 8 s more); and two roller layers killed after layer 1 and resumed with 2
+# threads, bit-identical to a straight 1-thread run, whose first layer equals RollerSpreading's.
+set(DPM_MULTILAYER_TINY ${DPM_TINY_SCENE} --settle-time-max 0.02)
+dpm_add_selftest(MultiLayerSpreadingTiny MultiLayerSpreading ${DPM_MULTILAYER_TINY} --layers 2)
+set_tests_properties(selftest.MultiLayerSpreadingTiny PROPERTIES FIXTURES_SETUP multilayer_tiny)
+add_test(NAME multilayer.FirstLayerEqualsSingleSpread
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/multilayer_test.py first-layer
+                 $<TARGET_FILE:BladeSpreading> ${CMAKE_CURRENT_BINARY_DIR}/selftest/MultiLayerSpreadingTiny
+                 ${CMAKE_CURRENT_BINARY_DIR}/multilayer/first-layer ${DPM_MULTILAYER_TINY})
+set_tests_properties(multilayer.FirstLayerEqualsSingleSpread PROPERTIES FIXTURES_REQUIRED multilayer_tiny)
+add_test(NAME restart.MultiLayerSpreadingBetweenLayers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/multilayer_test.py restart
+                 $<TARGET_FILE:MultiLayerSpreading> $<TARGET_FILE:RollerSpreading>
+                 ${CMAKE_CURRENT_BINARY_DIR}/multilayer/restart ${DPM_MULTILAYER_TINY} --bond-number 4
+                 --tool roller --layers 2)
 
 # Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped.
 add_test(NAME restart.RollerSpreadingKilledAndResumed
