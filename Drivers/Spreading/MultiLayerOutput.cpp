@@ -136,6 +136,15 @@ void MultiLayerSpreading::actionsAfterSolve() {
   b.set("mass_fraction", m.massFraction);
   b.set("solid_fraction", solid);
   u.write(b);
+  // the bed's profile at the end: each layer's slab as it is now (later passes fill earlier slabs)
+  std::vector<double> slabMass, slabSolid;
+  for (int k = 1; k <= layers; ++k) {
+    const LayerVolume slab{s.layerXMin, s.layerXMax, s.width, s.gap, toolRaise(k)};
+    slabMass.push_back(LayerMetrics::measure(particles(), slab, s.density, {}, {}).massFraction);
+    slabSolid.push_back(SlabSolidFraction::measure(particles(), slab).solidFraction);
+  }
+  b.set("slab_mass_fraction", slabMass);
+  b.set("slab_solid_fraction", slabSolid);
   b.set("particles_on_plate", m.retainedParticles);
   b.set("mass_on_plate", m.retainedMass);
   b.set("retained_fraction_by_class", m.retainedFractionByClass);
