@@ -39,6 +39,15 @@ def main():
     expect_refusal(roller, out, ["--tool-mu-r", "10.5"], "--tool-mu-r", "0 <= tool-mu-r <= 10")
     expect_refusal(blade, out, ["--substrate-mu-s", "nan"], "--substrate-mu-s", "0 <= substrate-mu-s <= 10")
     expect_refusal(roller, out, ["--substrate-mu-r", "-1"], "--substrate-mu-r", "0 <= substrate-mu-r <= 10")
+    # multi-layer spreading's own options (docs/multilayer.md)
+    multi = os.path.join(bin_dir, "Spreading/MultiLayerSpreading")
+    expect_refusal(multi, out, ["--layers", "0"], "--layers", "1 <= layers <= 1000")
+    expect_refusal(multi, out, ["--tool", "spoon"], "--tool", "blade, roller")
+    expect_refusal(multi, out, ["--dose-volume", "-1e-12"], "--dose-volume", "0 <= dose-volume")
+    expect_refusal(multi, out, ["--return-speed", "0"], "--return-speed", "0 < return-speed <= 10")
+    expect_refusal(multi, out, ["--lift-height", "0"], "--lift-height", "0 < lift-height <= 0.1")
+    expect_refusal(multi, out, ["--layers", "1000", "--dose-volume", "1e-6"], "--dose-volume, --layers",
+                   "at most 1e+08")
     # contact-law slots: unknown models, models that need another normal law, Hertz without a material
     wall = os.path.join(bin_dir, "SelfTests/ParticleWallImpact")
     expect_refusal(blade, out, ["--normal", "jkr"], "--normal", "linear, hertz")

@@ -17,7 +17,8 @@ import sys
 
 DRIVERS = ["SelfTests/ParticleWallImpact", "SelfTests/ParticleParticleCollision", "SelfTests/SphereOnPlane",
            "Spreading/BladeSpreading", "Spreading/RollerSpreading", "Examples/BouncingBall",
-           "Examples/PouringOntoPlate", "Benchmarks/HeapBenchmark", "Benchmarks/ScalingBenchmark"]
+           "Examples/PouringOntoPlate", "Benchmarks/HeapBenchmark", "Benchmarks/ScalingBenchmark",
+           "Spreading/MultiLayerSpreading"]
 NOT_NUMBERS = ["abc", "nan", "NaN", "inf", "-inf", "1e999", "-1e999", "0x", "1,5", "", "1.2.3", "--", "1e", "+-1"]
 SKIPPED = {"help", "out", "config", "restart"}  # exercised separately
 
@@ -86,8 +87,8 @@ def main():
         numeric, switches, texts = options_of(binary)
         for _ in range(args.cases_per_driver):
             argv, note = malformed(rng, numeric, switches, texts, args.scratch)
-            if note == "text" and argv[0] in ("--preset",) and driver.startswith("Spreading"):
-                pass  # a preset name outside the list is refused like any text option with a list
+            if note == "text" and argv[0] in ("--preset", "--tool") and driver.startswith("Spreading"):
+                pass  # a preset or tool name outside the list is refused like any text option with a list
             elif note == "text":
                 continue  # text options without a list of allowed values take any text
             cases += 1
