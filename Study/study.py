@@ -7,6 +7,9 @@ locally with N worker processes or on a SLURM cluster as a job array, and collec
   Study STUDY.ini --scheduler slurm [--wait]        one array task per case
   Study collect STUDY.ini | --out DIR               results.csv, results.h5 and figures/
   Study --run-case I --cases DIR/study.json         run case I alone (what a worker or array task does)
+  Study calibrate --driver D --vary OPTION --range LO:HI --target KEY=VALUE --tolerance T [--seeds N]
+                                                    find the value of OPTION that gives KEY = VALUE
+                                                    (Study calibrate --help; calibrate.py)
 
 Before anything runs (a dry run too), each driver checks the options of the cases (DRIVER --check:
 every option and the scene's set-up): every case of a study of up to 40 cases, else one case for each
@@ -270,6 +273,9 @@ def run_slurm(args, study_json):
 
 
 def main(argv):
+    if argv[:1] == ["calibrate"]:
+        import calibrate
+        return calibrate.main(argv[1:])
     try:
         if argv[:1] == ["collect"]:
             args = make_parser(collect=True).parse_args(argv[1:])

@@ -3,7 +3,9 @@
 drivers have it). `--help` looks like a Boost driver's; a run takes --steps steps of --step-seconds,
 writes run.restart after every step (unless FAKE_NO_RESTART is set: then --restart is not offered)
 and finally summary.json, whose results depend on the options only. --fail N exits with code N
-after writing to stderr; --set-cv -1 leaves cv out of the summary. Like the real drivers, it refuses
+after writing to stderr; --set-cv -1 leaves cv out of the summary; --noise S adds a normal deviate
+of standard deviation S to mass_fraction, drawn from the seed and the other options (so each
+seed is another sample, and a rerun gives the same value). Like the real drivers, it refuses
 (exit 2, naming the option) a value that is not a number or out of range (mu-s and mu-r in [0, 10],
 time-max > 0), an --out folder holding an earlier run unless --overwrite or --restart, and with
 --check only validates the options and exits (0 or 2) writing nothing. FAKE_LOG: a file that gets
@@ -11,12 +13,13 @@ each argv (--check calls included); FAKE_STEP_SECONDS: overrides --step-seconds 
 quicker but has the same options)."""
 import json
 import os
+import random
 import sys
 import time
 
 RESTART = not os.environ.get("FAKE_NO_RESTART")
 OPTIONS = {"mu-s": 0.5, "mu-r": 0.1, "tool-speed": 0.1, "bond-number": 0.0, "steps": 5, "step-seconds": 0.05,
-           "fail": 0, "set-cv": 0.0, "seed": 1, "time-max": 1.0}
+           "fail": 0, "set-cv": 0.0, "seed": 1, "time-max": 1.0, "noise": 0.0}
 RANGES = {"mu-s": (0.0, 10.0), "mu-r": (0.0, 10.0), "time-max": (1e-300, float("inf"))}
 RUN_FILES = ("summary.json", "run.restart")
 
@@ -100,6 +103,9 @@ def main(argv):
         print(f"Fake: error: failing on purpose with code {values['fail']}", file=sys.stderr)
         return values["fail"]
     mf = 0.6 / (1.0 + 4.0 * values["mu-s"] + 2.0 * values["mu-r"] + 0.02 * values["bond-number"])
+    if values["noise"]:
+        sample = json.dumps({k: v for k, v in sorted(values.items()) if k not in ("steps", "step-seconds")})
+        mf += random.Random(sample).gauss(0.0, values["noise"])
     summary = {"driver": "Fake", "parameters": dict(values, out=out), "mass_fraction": mf,
                "retained_fraction_by_class": [0.9, 0.8 - values["mu-s"], 0.5],
                "size_class_edges": [1.2e-05, 3e-05, 5e-05, 7.9e-05], "wall_seconds": time.monotonic() - start,
