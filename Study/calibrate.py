@@ -365,9 +365,10 @@ def check_earlier(settings, replace):
     earlier = case_runner.read_json(os.path.join(settings.out, "calibration.json"))
     if not isinstance(earlier, dict) or replace:
         return
-    before = earlier.get("settings") or {}
+    before = dict(earlier.get("settings") or {})
     now = settings.to_json()
-    changed = [k for k in ("driver", "vary", "fixed") if before.get(k) != now[k]]
+    before["driver"], now["driver"] = (os.path.basename(str(d)) for d in (before.get("driver"), now["driver"]))
+    changed = [k for k in ("driver", "vary", "fixed") if before.get(k) != now[k]]  # the driver by name
     if changed:
         raise StudyError(f"{settings.out} holds a calibration with other {', '.join(changed)} "
                          f"({', '.join(f'{k}: {before.get(k)}' for k in changed)}); use another --out, or --replace")

@@ -260,6 +260,19 @@ class Resume(Folder):
         self.assertFalse(set(outs) & {os.path.join(self.out, "cases", c) for c in finished})
 
 
+    def test_other_fixed_options_are_refused_unless_replace(self):
+        args = self.ARGS + ["--out", self.out, "--max-iterations", "1"] + QUICK_FAKE
+        self.assertEqual(calibrate(args).returncode, 4)
+        other = calibrate(args + ["--set", "mu-r=0.2"])
+        self.assertEqual(other.returncode, 2, other.stdout + other.stderr)
+        self.assertIn("other fixed", other.stderr)
+        replaced = calibrate(args + ["--set", "mu-r=0.2", "--replace"])
+        self.assertEqual(replaced.returncode, 4, replaced.stdout + replaced.stderr)
+        for row in self.result()["evaluations"]:
+            case = load_json(os.path.join(self.out, "cases", row["cases"][0], "summary.json"))
+            self.assertEqual(case["parameters"]["mu-r"], 0.2)
+
+
 class BadInput(Folder):
     """(d) Bad input: exit code 2, a message naming the option, nothing written, no driver run."""
 
