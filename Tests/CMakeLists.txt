@@ -117,39 +117,6 @@ add_test(NAME study.calibrate_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_ca
 set_tests_properties(study.calibrate_slurm PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(study.calibrate_recovers study.calibrate_resume study.calibrate_slurm PROPERTIES RESOURCE_LOCK study_two_cores)
 
-# Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped.
-add_test(NAME restart.RollerSpreadingKilledAndResumed
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:RollerSpreading>
-                 ${CMAKE_CURRENT_BINARY_DIR}/restart/RollerSpreading ${DPM_TINY_SCENE} --bond-number 4)
-dpm_add_unit_test(MasterCurveFitTests MasterCurveFitTests.cpp)
-target_link_libraries(MasterCurveFitTests PRIVATE dpm_analysis)
-dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
-# Analysis: FitMasterCurve end to end, and Analysis/plot.py on a tiny blade run and on a short
-# BouncingBall run (not a spreading run) (about 40 s).
-add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fit_master_curve_test.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/fit_master_curve)
-# Corrupt, truncated or repeated inputs of plot.py and FitMasterCurve: exit 2 with a message, no traceback.
-add_test(NAME analysis.BadInput COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis_bad_input_test.py $<TARGET_FILE:FitMasterCurve> ${PROJECT_SOURCE_DIR}/Analysis/plot.py ${CMAKE_CURRENT_BINARY_DIR}/analysis/bad_input)
-add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> $<TARGET_FILE:BouncingBall> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
-
-# The Study tool (Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
-# killed case resumed or rerun, collection); the tiny study run locally with one case killed by
-# SIGKILL and resumed (about 1 min); the same study through a local SLURM cluster (77: skipped).
-add_test(NAME study.unit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-add_test(NAME study.local_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_local_tiny_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-add_test(NAME study.slurm_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_slurm_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(study.slurm_tiny PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(study.local_tiny study.slurm_tiny PROPERTIES RESOURCE_LOCK study_two_cores)
-# Study calibrate (Study/calibrate.py, root_bracket.py): the root finder on known functions; a value
-# recovered from its own result (ParticleWallImpact; the fake driver with noise); a target out of
-# reach; resuming without rerunning a finished case; bad input; a calibration on the local SLURM cluster.
-foreach(group root_finder:RootFinder recovers:Recovers unreachable:Unreachable resume:Resume bad_input:BadInput)
-  string(REPLACE ":" ";" parts ${group})
-  list(GET parts 0 name)
-  list(GET parts 1 class)
-  add_test(NAME study.calibrate_${name} COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_calibrate_tests.py
-           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${class})
-endforeach()
-
 # Hard cases (Tests/hard_cases.py): finite values, overlap below 1 % or a stop with a message,
 # no energy gained beyond the walls' work.
 foreach(case cohesion-bo15 cohesion-bo50 rolling-0.4 speed-100mm speed-500mm roller-pinch smallest-on-substrate
