@@ -140,6 +140,18 @@ add_test(NAME study.local_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME study.slurm_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_slurm_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(study.slurm_tiny PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(study.local_tiny study.slurm_tiny PROPERTIES RESOURCE_LOCK study_two_cores)
+# Study calibrate (Study/calibrate.py, root_bracket.py): the root finder on known functions; a value
+# recovered from its own result (ParticleWallImpact; the fake driver with noise); a target out of
+# reach; resuming without rerunning a finished case; bad input; a calibration on the local SLURM cluster.
+set(calibrate_tests ${CMAKE_CURRENT_SOURCE_DIR}/study_calibrate_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME study.calibrate_root_finder COMMAND /usr/bin/python3 ${calibrate_tests} RootFinder)
+add_test(NAME study.calibrate_recovers COMMAND /usr/bin/python3 ${calibrate_tests} Recovers)
+add_test(NAME study.calibrate_unreachable COMMAND /usr/bin/python3 ${calibrate_tests} Unreachable)
+add_test(NAME study.calibrate_resume COMMAND /usr/bin/python3 ${calibrate_tests} Resume)
+add_test(NAME study.calibrate_bad_input COMMAND /usr/bin/python3 ${calibrate_tests} BadInput)
+add_test(NAME study.calibrate_slurm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_calibrate_slurm_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(study.calibrate_slurm PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(study.calibrate_recovers study.calibrate_resume study.calibrate_slurm PROPERTIES RESOURCE_LOCK study_two_cores)
 
 # Hard cases (Tests/hard_cases.py): finite values, overlap below 1 % or a stop with a message,
 # no energy gained beyond the walls' work.
