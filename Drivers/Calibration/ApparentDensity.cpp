@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "Analysis/Calibration/PackingDensity.h"
+#include "Analysis/Spreading/SlabSolidFraction.h"
 #include "Boundaries/InsertionBoundary.h"
 #include "Drivers/Calibration/RestCriterion.h"
 #include "Drivers/Spreading/PowderParameters.h"
@@ -278,7 +279,9 @@ class ApparentDensity : public Simulation {
   // walls and the floor, 4 D50 below the rim): the bulk's compaction, whatever the surface does
   double bulkSolidFraction() const {
     const double m = 3.0 * powder_.d50;
-    return slabSolidFraction(particles(), m, cupLength_ - m, width_, m, cupHeight_ - 4.0 * powder_.d50);
+    LayerVolume slab{m, cupLength_ - m, width_, cupHeight_ - 4.0 * powder_.d50 - m};
+    slab.zBottom = m;
+    return SlabSolidFraction::measure(particles(), slab).solidFraction;
   }
   void measureApparent() {
     // the particles whose centres are in the struck cup (none is left above the rim's plane)
