@@ -18,7 +18,7 @@ import sys
 DRIVERS = ["SelfTests/ParticleWallImpact", "SelfTests/ParticleParticleCollision", "SelfTests/SphereOnPlane",
            "Spreading/BladeSpreading", "Spreading/RollerSpreading", "Examples/BouncingBall",
            "Examples/PouringOntoPlate", "Benchmarks/HeapBenchmark", "Benchmarks/ScalingBenchmark",
-           "Spreading/MultiLayerSpreading"]
+           "Spreading/MultiLayerSpreading", "Calibration/AngleOfRepose", "Calibration/ApparentDensity"]
 NOT_NUMBERS = ["abc", "nan", "NaN", "inf", "-inf", "1e999", "-1e999", "0x", "1,5", "", "1.2.3", "--", "1e", "+-1"]
 SKIPPED = {"help", "out", "config", "restart"}  # exercised separately
 
