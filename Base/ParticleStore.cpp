@@ -54,6 +54,15 @@ void ParticleStore::permute(const std::vector<std::uint32_t>& newToOld) {
   keepSlots(id, newToOld, ids);
 }
 
+double ParticleStore::rmsSpeed() const {
+  double kinetic2 = 0.0, totalMass = 0.0;
+  for (std::size_t i = 0; i < size(); ++i) {
+    kinetic2 += mass[i] * velocity[i].squaredNorm();
+    totalMass += mass[i];
+  }
+  return totalMass > 0.0 ? std::sqrt(kinetic2 / totalMass) : 0.0;
+}
+
 double ParticleStore::volume(std::size_t i) const {
   return 4.0 / 3.0 * M_PI * radius[i] * radius[i] * radius[i];
 }

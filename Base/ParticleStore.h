@@ -38,6 +38,8 @@ class ParticleStore {
   void permute(const std::vector<std::uint32_t>& newToOld);
 
   double volume(std::size_t i) const;
+  // sqrt(sum m v^2 / sum m): the mass-weighted rms speed (0 without particles)
+  double rmsSpeed() const;
   double inertia(std::size_t i) const { return 1.0 / inverseInertia[i]; }
   std::uint64_t nextId() const { return nextId_; }
   void setNextId(std::uint64_t next) { nextId_ = next; }

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "Kernel/Simulation.h"
-#include "Walls/DrumWall.h"
+#include "Walls/CylinderWall.h"
 
 namespace {
 
@@ -22,11 +22,11 @@ void expectVec(const Vec3& actual, const Vec3& expected, double tol) {
   EXPECT_LE((actual - expected).norm(), tol) << actual.transpose() << " vs " << expected.transpose();
 }
 
-TEST(DrumWall, ContactGeometryInsideTheCylinder) {
+TEST(CylinderWallInside, ContactGeometryInsideTheCylinder) {
   // axis along y through (1e-4, *, 2e-4), radius 1 mm, turning at 30 rad/s
   const Vec3 axis(1e-4, 0, 2e-4);
   const double R = 1e-3, w = 30.0, overlap = 3e-8;
-  DrumWall drum(axis, Vec3(0, 2, 0), R, w);  // the direction need not be unit
+  CylinderWall drum(axis, Vec3(0, 2, 0), R, w, CylinderWall::Side::inside);  // the direction need not be unit
   // a particle towards (cos 30 deg, sin 30 deg) in x-z, touching the wall
   const Vec3 outward(std::cos(M_PI / 6), 0, std::sin(M_PI / 6));
   ParticleStore p;
@@ -60,8 +60,8 @@ TEST(DrumWall, ContactGeometryInsideTheCylinder) {
   EXPECT_EQ(found.size(), 1u);
 }
 
-TEST(DrumWall, TranslatedAxisAndSpinChange) {
-  DrumWall drum(Vec3::Zero(), Vec3(0, 1, 0), 1e-3, 0.0);
+TEST(CylinderWallInside, TranslatedAxisAndSpinChange) {
+  CylinderWall drum(Vec3::Zero(), Vec3(0, 1, 0), 1e-3, 0.0, CylinderWall::Side::inside);
   drum.setTranslation(Vec3(0, 0, 0.1), 0.0);
   drum.moveTo(1e-3);
   expectVec(drum.axisPoint(), Vec3(0, 0, 1e-4), 1e-18);
@@ -89,13 +89,13 @@ class DrumScene : public Simulation {
 
 // Dropped from 2 um above the bottom of a drum at rest, a particle comes to rest straight below
 // the axis with the static overlap m g / k_n (a normal of the wrong sign would let it fall out).
-TEST(DrumWall, ParticleRestsAtTheBottomWithTheStaticOverlap) {
+TEST(CylinderWallInside, ParticleRestsAtTheBottomWithTheStaticOverlap) {
   const double R = 0.5e-3;
   DrumScene scene;
   const SpeciesParameters s;
   scene.setup = [&](DrumScene& sim) {
     sim.species().add(s);
-    sim.addWall<DrumWall>(Vec3::Zero(), Vec3(0, 1, 0), R, 0.0);
+    sim.addWall<CylinderWall>(Vec3::Zero(), Vec3(0, 1, 0), R, 0.0, CylinderWall::Side::inside);
     sim.particles().add(Vec3(0, 0, -(R - radius - 2e-6)), Vec3::Zero(), radius, s.density, 0);
   };
   scene.runFor("rest", 0.01);
@@ -109,16 +109,16 @@ TEST(DrumWall, ParticleRestsAtTheBottomWithTheStaticOverlap) {
 // R = 0.5 mm) with mu_s = 1: friction drags it until its contact point moves with the drum's
 // surface, and it is carried up the side towards which the bottom moves (-x for a positive spin
 // about +y).
-TEST(DrumWall, FrictionDragsAParticleUntilItsContactPointMovesWithTheDrum) {
+TEST(CylinderWallInside, FrictionDragsAParticleUntilItsContactPointMovesWithTheDrum) {
   const double R = 0.5e-3, w = 20.0, U = w * R;
   DrumScene scene;
-  DrumWall* drum = nullptr;
+  CylinderWall* drum = nullptr;
   SpeciesParameters s;
   s.slidingFriction = 1.0;
   double slip = 1.0, stickTime = -1.0;
   scene.setup = [&](DrumScene& sim) {
     sim.species().add(s);
-    drum = &sim.addWall<DrumWall>(Vec3::Zero(), Vec3(0, 1, 0), R, w);
+    drum = &sim.addWall<CylinderWall>(Vec3::Zero(), Vec3(0, 1, 0), R, w, CylinderWall::Side::inside);
     const double sag = sphereMass(radius, s.density) * g / s.normalStiffness;
     sim.particles().add(Vec3(0, 0, -(R - radius + sag)), Vec3::Zero(), radius, s.density, 0);
   };

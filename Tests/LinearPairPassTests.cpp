@@ -94,7 +94,9 @@ void expectSameBits(const PairPassState<Law>& a, const PairPassState<Law>& b) {
   EXPECT_TRUE(sameBits(a.p.rollingTorque, b.p.rollingTorque));
   EXPECT_TRUE(sameBits(a.d.total, b.d.total));
   EXPECT_TRUE(sameBits(a.d.rolling, b.d.rolling));
-  if constexpr (Law::hasHistory) EXPECT_TRUE(sameBits(a.history, b.history));
+  if constexpr (Law::hasHistory) {
+    EXPECT_TRUE(sameBits(a.history, b.history));
+  }
   ASSERT_EQ(a.scratch.shares.size(), b.scratch.shares.size());
   EXPECT_EQ(std::memcmp(a.scratch.shares.data(), b.scratch.shares.data(),
                         a.scratch.shares.size() * sizeof(PartnerShare)),
@@ -129,7 +131,9 @@ TYPED_TEST(LinearPairPass, VectorPathGivesTheBitsOfTheScalarPass) {
     expectSameBits(scalar, vector2);
     // the scene has every case: contacts, yields, adhesion range only, releases
     EXPECT_GT(scalar.tally.maxOverlapRatio, 0.0);
-    if constexpr (Law::hasHistory) EXPECT_FALSE(sameBits(scalar.history, runPass<Law>(k, VectorPath::scalar, 1, seed + 7).history));
+    if constexpr (Law::hasHistory) {  // the springs come from the seed: another seed, other springs
+      EXPECT_FALSE(sameBits(scalar.history, runPass<Law>(k, VectorPath::scalar, 1, seed + 7).history));
+    }
     if (::testing::Test::HasFailure()) FAIL() << "seed " << seed;
   }
 }

@@ -1,2 +1,2 @@
-add_library(dpm_walls STATIC PlaneWall.cpp ConvexPolyhedronWall.cpp CylinderWall.cpp DrumWall.cpp)
+add_library(dpm_walls STATIC PlaneWall.cpp ConvexPolyhedronWall.cpp CylinderWall.cpp)
 target_link_libraries(dpm_walls PUBLIC dpm_base)

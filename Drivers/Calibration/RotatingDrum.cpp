@@ -117,7 +117,7 @@ void RotatingDrum::setupInitialConditions() {
   species().set(powder, wall, powder_.speciesWithFriction(wallMuS_, wallMuR_));
   setRadiiForTimeStep(0.5 * dMin, 0.5 * powder_.d50, 0.5 * dMax);
   periodicBox().setPeriodic(1, 0.0, drumWidth_);
-  drum_ = &addWall<DrumWall>(Vec3(0, 0, 0), Vec3(0, 1, 0), drumRadius_, 0.0);
+  drum_ = &addWall<CylinderWall>(Vec3(0, 0, 0), Vec3(0, 1, 0), drumRadius_, 0.0, CylinderWall::Side::inside);
   drum_->species = wall;
   fill();
   fallTime_ = std::sqrt(2.0 * 2.0 * drumRadius_ / -gravity().z());
@@ -152,15 +152,7 @@ void RotatingDrum::fill() {
                       "in the drum (placed " + text(volume / target * fill_) + "); lower --fill");
 }
 
-double RotatingDrum::rmsSpeed() const {
-  const ParticleStore& p = particles();
-  double kinetic2 = 0.0, mass = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    kinetic2 += p.mass[i] * p.velocity[i].squaredNorm();
-    mass += p.mass[i];
-  }
-  return mass > 0.0 ? std::sqrt(kinetic2 / mass) : 0.0;
-}
+double RotatingDrum::rmsSpeed() const { return particles().rmsSpeed(); }
 
 double RotatingDrum::angularVelocity(std::size_t speed) const { return 2.0 * M_PI * rpms_[speed] / 60.0; }
 

@@ -14,7 +14,7 @@
 #include "Analysis/Drum/DrumSurface.h"
 #include "Drivers/Spreading/PowderParameters.h"
 #include "Kernel/Simulation.h"
-#include "Walls/DrumWall.h"
+#include "Walls/CylinderWall.h"
 
 namespace dpm {
 
@@ -67,7 +67,7 @@ class RotatingDrum : public Simulation {
   double cgWidthRatio_ = 1.0, fitFraction_ = 0.6;
 
   std::vector<double> rpms_;
-  DrumWall* drum_ = nullptr;
+  CylinderWall* drum_ = nullptr;
   DrumSurfaceSettings surface_;
   double fallTime_ = 0.0, solidVolume_ = 0.0;
   std::size_t filled_ = 0;

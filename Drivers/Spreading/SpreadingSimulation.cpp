@@ -64,15 +64,7 @@ void SpreadingSimulation::setupInitialConditions() {
   for (std::size_t w = firstToolWall; w < walls().size(); ++w) walls()[w]->species = tool;  // every wall of the tool
 }
 
-double SpreadingSimulation::rmsSpeed() const {
-  const ParticleStore& p = particles();
-  double kinetic2 = 0.0, mass = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    kinetic2 += p.mass[i] * p.velocity[i].squaredNorm();
-    mass += p.mass[i];
-  }
-  return mass > 0.0 ? std::sqrt(kinetic2 / mass) : 0.0;
-}
+double SpreadingSimulation::rmsSpeed() const { return particles().rmsSpeed(); }
 
 void SpreadingSimulation::actionsAfterTimeStep() {
   if (steps() % checkEvery != 0) return;
