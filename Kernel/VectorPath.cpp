@@ -1,5 +1,6 @@
 #include "Kernel/VectorPath.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -8,8 +9,14 @@ namespace dpm {
 
 namespace {
 VectorPath initialPath() {
+  if (std::getenv("DPM_KICK"))
+    std::fprintf(stderr, "warning: DPM_KICK is no longer read; DPM_VECTOR=scalar chooses the scalar paths\n");
   const char* choice = std::getenv("DPM_VECTOR");
   if (choice && std::strcmp(choice, "scalar") == 0) return VectorPath::scalar;
+  if (choice && *choice && std::strcmp(choice, "avx2") != 0)
+    std::fprintf(stderr, "warning: DPM_VECTOR=%s is not scalar or avx2; ignored\n", choice);
+  if (choice && std::strcmp(choice, "avx2") == 0 && !vectorPathAvailable(VectorPath::avx2))
+    std::fprintf(stderr, "warning: DPM_VECTOR=avx2, but this CPU has no AVX2: the scalar paths run\n");
   return vectorPathAvailable(VectorPath::avx2) ? VectorPath::avx2 : VectorPath::scalar;
 }
 

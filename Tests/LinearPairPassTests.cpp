@@ -77,6 +77,9 @@ PairPassState<Law> runPass(const Packing& k, VectorPath path, int threads, unsig
       if constexpr (Law::rolling) h.rolling.spring = Vec3(u(rng), u(rng), u(rng)) * scale;
     }
   }
+  // the shares start zeroed: a law without torques leaves their torque parts unwritten
+  const Vec3 zero = Vec3::Zero();
+  s.scratch.shares.assign(k.nl.crossingPairs(), PartnerShare{zero, zero, zero, zero, zero});
   const VectorPath before = vectorPath();
   setVectorPath(path);
   ThreadPool pool(threads);
