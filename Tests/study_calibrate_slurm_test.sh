@@ -16,15 +16,9 @@ done
 scratch=$build_dir/Tests/study/calibrate-slurm-cluster
 out=$build_dir/Tests/study/calibrate-slurm
 rm -rf "$scratch" "$out" "$out-known"
-export SLURM_LOCAL_PORT=$(/usr/bin/python3 -c '
-import socket
-for port in range(18817, 19817, 2):
-    try:
-        for p in (port, port + 1):
-            s = socket.socket(); s.bind(("", p)); s.close()
-        print(port); break
-    except OSError:
-        pass')
+# Two free TCP ports for slurmctld and slurmd (another cluster may use SLURM's default 6817).
+SLURM_LOCAL_PORT=$(/usr/bin/python3 "$source_dir/scripts/slurm/free_port_pair.py" 18817) || exit 1
+export SLURM_LOCAL_PORT
 trap '"$source_dir/scripts/slurm/stop-local-cluster.sh" "$scratch"' EXIT
 code=0
 "$source_dir/scripts/slurm/start-local-cluster.sh" "$scratch" || code=$?

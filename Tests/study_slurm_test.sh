@@ -17,15 +17,8 @@ scratch=$build_dir/Tests/study/slurm-cluster
 out=$build_dir/Tests/study/slurm-tiny
 rm -rf "$scratch" "$out"
 # Two free TCP ports for slurmctld and slurmd (another cluster may use SLURM's default 6817).
-export SLURM_LOCAL_PORT=$(/usr/bin/python3 -c '
-import socket
-for port in range(17817, 18817, 2):
-    try:
-        for p in (port, port + 1):
-            s = socket.socket(); s.bind(("", p)); s.close()
-        print(port); break
-    except OSError:
-        pass')
+SLURM_LOCAL_PORT=$(/usr/bin/python3 "$source_dir/scripts/slurm/free_port_pair.py" 17817) || exit 1
+export SLURM_LOCAL_PORT
 trap '"$source_dir/scripts/slurm/stop-local-cluster.sh" "$scratch"' EXIT
 start=$(date +%s%3N)
 code=0
