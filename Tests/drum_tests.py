@@ -21,25 +21,15 @@ D50 = 100 um (eta_n scaled so that the restitution stays that of the paper's D50
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
+
+from bad_input import expect_refusal  # the same refusal check as every driver's
 
 SCENE = ["--d10", "85e-6", "--d50", "100e-6", "--d90", "115e-6", "--d-min", "80e-6", "--d-max", "120e-6",
          "--eta-n", "1.5e-5", "--drum-radius", "1e-3", "--drum-width", "0.3e-3", "--fill", "0.4",
          "--settle-time-max", "0.06", "--startup-revolutions", "0.05", "--measure-revolutions", "0.15",
          "--samples", "8", "--threads", "1"]
-
-
-def expect_refusal(driver, out, args, *needles):
-    shutil.rmtree(out, ignore_errors=True)
-    proc = subprocess.run([driver, "--quiet", "--out", out] + args, capture_output=True, text=True)
-    message = proc.stderr.strip()
-    assert proc.returncode == 2, f"{args}: exit {proc.returncode}, expected 2 ({message})"
-    for needle in needles:
-        assert needle in message, f"{args}: '{needle}' not in: {message}"
-    assert not os.path.exists(out), f"{args}: left {out} behind"
-    print(f"ok  {' '.join(args)}: {message}")
 
 
 def bad_input(driver, out_dir):
