@@ -266,3 +266,12 @@ dpm_add_selftest(ApparentDensityTiny ApparentDensity ${DPM_CUP_TINY})
 add_test(NAME restart.ApparentDensityKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:ApparentDensity>
                  ${CMAKE_CURRENT_BINARY_DIR}/restart/ApparentDensity ${DPM_CUP_TINY})
+# The same cup with a collar (the rim brushed, the side walls raised after the strike) and drop
+# taps of 0.2 mm, killed after its first restart file at t = 0.1 s, in its taps (they begin at
+# about 0.06 s and end after 0.2 s): the side walls' collar and tap motion are set again.
+add_test(NAME restart.ApparentDensityCollarKilledInTaps
+         COMMAND ${CMAKE_COMMAND} -E env RESTART_INTERVAL=0.1 ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh
+                 $<TARGET_FILE:ApparentDensity> ${CMAKE_CURRENT_BINARY_DIR}/restart/ApparentDensityCollar
+                 --cup-length 0.35e-3 --cup-height 0.32e-3 --width 0.17e-3 --powder-volume 0.013e-9 --pour-gap 0.1e-3
+                 --blade-speed 0.1 --settle-time-max 0.015 --bond-number 4
+                 --taps 6 --tap-amplitude 0.2e-3 --tap-frequency 40 --collar-height 0.2e-3)

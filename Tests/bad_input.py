@@ -163,6 +163,7 @@ def main():
     expect_refusal(cup, out, ["--tap-frequency", "0"], "--tap-frequency", "0 < tap-frequency")
     expect_refusal(cup, out, ["--tap-frequency", "100"], "--tap-frequency", "throws the powder", "tap-frequency <= 70.5")
     expect_refusal(cup, out, ["--tap-mode", "shake"], "--tap-mode", "drop, sine")
+    expect_refusal(cup, out, ["--collar-height", "-1e-4"], "--collar-height", "0 <= collar-height")
     expect_refusal(cup, out, ["--cup-height", "0.2e-3"], "--cup-height", "--d-max")
     expect_refusal(cup, out, ["--mu-s", "11"], "--mu-s", "0 <= mu-s <= 10")
     return 0

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # A run killed with SIGKILL and resumed from its restart file ends bit-identical to the run that
 # was never stopped: same summary (timings aside) and the same final particle state in run.h5.
-# usage: run_restart.sh DRIVER OUTPUT_DIR [driver options...]
+# usage: [RESTART_INTERVAL=S] run_restart.sh DRIVER OUTPUT_DIR [driver options...]
+# RESTART_INTERVAL (simulated seconds between restart files, 0.008 by default): a longer one
+# makes the first restart file, after which the run is killed, fall in a later phase.
 set -euo pipefail
-driver=$1 out=$2
+driver=$1 out=$2 interval=${RESTART_INTERVAL:-0.008}
 shift 2
 rm -rf "$out"
 mkdir -p "$out"
-"$driver" --quiet --restart-interval 0.008 --out "$out/straight" "$@"
+"$driver" --quiet --restart-interval "$interval" --out "$out/straight" "$@"
 
-"$driver" --quiet --restart-interval 0.008 --out "$out/killed" "$@" &
+"$driver" --quiet --restart-interval "$interval" --out "$out/killed" "$@" &
 pid=$!
 for _ in $(seq 1 600); do  # wait for the first restart file, then a little more
   [ -f "$out/killed/run.restart" ] && break
@@ -25,7 +27,7 @@ wait "$pid" || true
 [ ! -f "$out/killed/summary.json" ] || { echo "the killed run has a summary: it was not killed mid-run"; exit 1; }
 /usr/bin/python3 -c "import h5py, sys; h5py.File(sys.argv[1], 'r')" "$out/killed/run.h5"  # valid after the kill
 
-"$driver" --quiet --restart-interval 0.008 --out "$out/killed" --restart "$out/killed/run.restart" "$@"
+"$driver" --quiet --restart-interval "$interval" --out "$out/killed" --restart "$out/killed/run.restart" "$@"
 /usr/bin/python3 "$(dirname "$0")/compare_summary.py" --rtol 0 --atol 0 "$out/straight/summary.json" \
   "$out/killed/summary.json"
 /usr/bin/python3 - "$out/straight/run.h5" "$out/killed/run.h5" <<'PY'

@@ -5,10 +5,12 @@
 // tester's lift by --tap-amplitude and free drop onto its stop; or a sinusoidal vibration), the
 // powder settling after each tap; the tapped density is the mass over the volume up to the settled
 // surface (the cup's volume less the surface's drop since the strike), and the Hausner ratio is
-// tapped over apparent density.
+// tapped over apparent density. With --collar-height the side walls are raised by it after the
+// strike (the rim brushed clean first), so that grains thrown up by a tap land in the cup again.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -27,8 +29,9 @@ using namespace dpm;
 
 namespace {
 constexpr int checkEvery = 100;  // steps between checks of the phase criteria
-enum class Phase : std::uint64_t { Pour, Fill, Strike, Struck, Tap, TapSettle, Done };
-const char* phaseNames[] = {"pour", "fill", "strike", "struck", "tap", "tap-settle", "done"};
+enum class Phase : std::uint64_t { Pour, Fill, Strike, Struck, Collar, Tap, TapSettle, Done };
+const char* phaseNames[] = {"pour", "fill", "strike", "struck", "collar", "tap", "tap-settle", "done"};
+constexpr double noTap = std::numeric_limits<double>::infinity();  // a tap start that never comes
 std::string shortText(double v) {
   std::ostringstream s;
   s.precision(4);
@@ -73,6 +76,9 @@ class ApparentDensity : public Simulation {
     o.add("settle-time-max", settleTimeMax_, "s", "longest settling after the pour and after the strike",
           Range::above(0.0));
     o.add("tap-settle-time-max", tapSettleTimeMax_, "s", "longest settling after each tap", Range::above(0.0));
+    o.add("collar-height", collarHeight_, "m", "after the strike the rim is brushed clean and the side walls rise by "
+          "this at --blade-speed, a collar that keeps the grains a tap throws up in the cup (0: no collar)",
+          Range::atLeast(0.0));
   }
 
   void setupInitialConditions() override {
@@ -84,11 +90,12 @@ class ApparentDensity : public Simulation {
     setRadiiForTimeStep(0.5 * powder_.dMin, 0.5 * powder_.d50, 0.5 * powder_.dMax);
     periodicBox().setPeriodic(1, 0.0, width_);
     const double t = wallThickness();
-    // the cup: the floor z = 0 and two side walls x in [-t, 0] and [L, L + t], z in [0, H]; what
-    // leaves the cup over a side wall is removed
+    // the cup: the floor z = 0 and two side walls x in [-t, 0] and [L, L + t], z in [-C, H] (C the
+    // collar, below the floor until it rises); what leaves the cup over a side wall is removed
+    const double c = collarHeight_;
     cup_ = {&addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero()),
-            &addWall<ConvexPolyhedronWall>(ConvexPolyhedronWall::blade(0.0, 0.0, t, cupHeight_)),
-            &addWall<ConvexPolyhedronWall>(ConvexPolyhedronWall::blade(cupLength_ + t, 0.0, t, cupHeight_))};
+            &addWall<ConvexPolyhedronWall>(ConvexPolyhedronWall::blade(0.0, -c, t, cupHeight_ + c)),
+            &addWall<ConvexPolyhedronWall>(ConvexPolyhedronWall::blade(cupLength_ + t, -c, t, cupHeight_ + c))};
     addDeletionBoundary(Vec3(-1, 0, 0), Vec3(-t, 0, 0));
     addDeletionBoundary(Vec3(1, 0, 0), Vec3(cupLength_ + t, 0, 0));
     // the blade: a wedge with its bottom on the rim, its lower front edge just left of the cup and
@@ -127,8 +134,15 @@ class ApparentDensity : public Simulation {
       case Phase::Struck:
         if (atRest() || since >= settleTimeMax_) {
           measureApparent();
-          if (taps_ > 0) startTap();
+          if (taps_ > 0 && collarHeight_ > 0.0) startCollar();
+          else if (taps_ > 0) startTap();
           else enter(Phase::Done);
+        }
+        break;
+      case Phase::Collar:
+        if ((since >= collarRiseTime() && atRest()) || since >= collarRiseTime() + settleTimeMax_) {
+          collarSurface_ = currentSurface();
+          startTap();
         }
         break;
       case Phase::Tap:
@@ -171,6 +185,8 @@ class ApparentDensity : public Simulation {
     s.set("apparent_density", apparent_.density());
     s.set("apparent_solid_fraction", apparent_.solidFraction());
     s.set("struck_surface_height", struckSurface_);
+    s.set("collar_surface_height", collarSurface_);
+    s.set("particles_brushed_off", brushedOff_);
     s.set("taps_done", tapsDone_);
     s.set("at_rest_after_last_tap", restAfterLastTap_);
     s.set("tap_peak_acceleration", tap_.peakAcceleration());
@@ -223,6 +239,9 @@ class ApparentDensity : public Simulation {
     w.put(surfaceAfterTap_);
     w.put(bulkAfterTap_);
     w.put(tapsNotAtRest_);
+    w.put(collarStart_);
+    w.put(collarSurface_);
+    w.put(brushedOff_);
   }
   void readState(RestartReader& r) override {
     phase_ = Phase(r.getUint());
@@ -239,8 +258,11 @@ class ApparentDensity : public Simulation {
     r.get(surfaceAfterTap_);
     r.get(bulkAfterTap_);
     tapsNotAtRest_ = r.getUint();
+    collarStart_ = r.getDouble();
+    collarSurface_ = r.getDouble();
+    brushedOff_ = r.getUint();
     if (phase_ >= Phase::Strike) moveBlade();
-    if (phase_ == Phase::Tap) moveCup(phaseStart_);
+    if (phase_ >= Phase::Collar) moveCup(phase_ == Phase::Tap ? phaseStart_ : noTap);
   }
 
   std::string phase() const override { return phaseNames[std::size_t(phase_)]; }
@@ -248,7 +270,9 @@ class ApparentDensity : public Simulation {
     const double tap = tap_.period() + 0.5 * tapSettleTimeMax_;
     const double rest = double(std::uint64_t(taps_) - std::min<std::uint64_t>(tapsDone_, taps_)) * tap;
     if (phase_ >= Phase::Tap) return phaseStart_ + rest;
-    const double strike = bladeTravel() / bladeSpeed_ + 0.5 * settleTimeMax_ + rest;
+    const double collar = collarHeight_ > 0.0 ? collarRiseTime() + 0.5 * settleTimeMax_ : 0.0;
+    if (phase_ == Phase::Collar) return collarStart_ + collar + rest;
+    const double strike = bladeTravel() / bladeSpeed_ + 0.5 * settleTimeMax_ + collar + rest;
     if (phase_ >= Phase::Strike) return strikeStart_ + strike;
     return pour_->endTime() + fallTime_ + strike;
   }
@@ -259,6 +283,7 @@ class ApparentDensity : public Simulation {
   double bladeRise() const { return pourGap_ + 4.0 * powder_.dMax; }
   // until its back (at x = -2t - rise) has passed the right wall
   double bladeTravel() const { return cupLength_ + 3.0 * wallThickness() + bladeRise() + powder_.dMax; }
+  double collarRiseTime() const { return collarHeight_ / bladeSpeed_; }
   bool atRest() const { return kineticEnergyRatio(particles(), -gravity().z(), powder_.d50) < restRatio_; }
 
   void enter(Phase p) {
@@ -269,6 +294,19 @@ class ApparentDensity : public Simulation {
     enter(Phase::Strike);
     strikeStart_ = time();
     moveBlade();
+  }
+  // brushes the rim (removes what lies outside the cup's length, e.g. on the side walls' tops)
+  // and raises the side walls by the collar
+  void startCollar() {
+    std::vector<std::uint32_t> outside;
+    const ParticleStore& p = particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.position[i].x() < 0.0 || p.position[i].x() > cupLength_) outside.push_back(std::uint32_t(i));
+    brushedOff_ = outside.size();
+    if (!outside.empty()) removeParticles(outside);
+    enter(Phase::Collar);
+    collarStart_ = time();
+    moveCup(noTap);
   }
   void startTap() {
     if (phase_ == Phase::TapSettle) {
@@ -285,12 +323,19 @@ class ApparentDensity : public Simulation {
     blade_->setMotion([=](double t) { return Vec3(v * (std::clamp(t, t0, t1) - t0), 0.0, 0.0); },
                       [=](double t) { return t >= t0 && t < t1 ? Vec3(v, 0.0, 0.0) : Vec3::Zero(); });
   }
-  // one tap from t0 (TapMotion), at rest before and after
+  // one tap from t0 (TapMotion; noTap: none), at rest before and after; the side walls also rise
+  // by the collar from collarStart_ at --blade-speed once the collar phase has begun
   void moveCup(double t0) {
     const TapMotion tap = tap_;
-    for (Wall* w : cup_)
-      w->setMotion([=](double t) { return Vec3(0.0, 0.0, tap.height(t - t0)); },
-                   [=](double t) { return Vec3(0.0, 0.0, tap.velocity(t - t0)); });
+    cup_[0]->setMotion([=](double t) { return Vec3(0.0, 0.0, tap.height(t - t0)); },
+                       [=](double t) { return Vec3(0.0, 0.0, tap.velocity(t - t0)); });
+    const bool collar = phase_ >= Phase::Collar && collarHeight_ > 0.0;
+    const double c = collar ? collarHeight_ : 0.0, v = collar ? bladeSpeed_ : 0.0, c0 = collarStart_;
+    const double c1 = c0 + (collar ? collarRiseTime() : 0.0);
+    auto lift = [=](double t) { return t >= c1 ? c : (t > c0 ? v * (t - c0) : 0.0); };
+    for (std::size_t k = 1; k < cup_.size(); ++k)
+      cup_[k]->setMotion([=](double t) { return Vec3(0.0, 0.0, lift(t) + tap.height(t - t0)); },
+                         [=](double t) { return Vec3(0.0, 0.0, (t > c0 && t < c1 ? v : 0.0) + tap.velocity(t - t0)); });
   }
   // the level of the powder: its solid fraction profile (slices of D50 / 8 over the cup) at half
   // the bulk's, the same measure after the strike and after each tap
@@ -333,13 +378,15 @@ class ApparentDensity : public Simulation {
   double powderVolume_ = 0.055e-9, pourRate_ = 2e-9, pourGap_ = 0.2e-3, batchInterval_ = 1e-3;
   double bladeSpeed_ = 0.05, tapAmplitude_ = 0.1e-3, tapFrequency_ = 60.0;
   int taps_ = 10;
-  double restRatio_ = 1e-3, settleTimeMax_ = 0.03, tapSettleTimeMax_ = 0.01;
+  double restRatio_ = 1e-3, settleTimeMax_ = 0.03, tapSettleTimeMax_ = 0.01, collarHeight_ = 0.0;
   std::vector<Wall*> cup_;
   ConvexPolyhedronWall* blade_ = nullptr;
   InsertionBoundary* pour_ = nullptr;
   double fallTime_ = 0.0;
   Phase phase_ = Phase::Pour;
   double phaseStart_ = 0.0, strikeStart_ = 0.0, struckSurface_ = 0.0, struckBulk_ = 0.0;
+  double collarStart_ = 0.0, collarSurface_ = 0.0;  // when the collar began to rise; the level after it
+  std::uint64_t brushedOff_ = 0;  // particles brushed off the rim before the collar
   std::string tapMode_ = "drop";
   TapMotion tap_;
   std::uint64_t tapsDone_ = 0, tapsNotAtRest_ = 0;
