@@ -257,6 +257,11 @@ add_test(NAME reproducible.AngleOfRepose
 add_test(NAME calibration.AngleOfReposeRisesWithFriction
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration_physics_test.py $<TARGET_FILE:AngleOfRepose>
                  ${CMAKE_CURRENT_BINARY_DIR}/calibration/angle-of-repose)
+# Drivers/Calibration/hausner_levels.py (the Hausner ratio of the mean level over the last taps,
+# its scatter and drift) on a synthetic run folder with ratios known by hand, and its bad input.
+add_test(NAME calibration.HausnerLevels
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hausner_levels_test.py
+                 ${PROJECT_SOURCE_DIR}/Drivers/Calibration/hausner_levels.py ${CMAKE_CURRENT_BINARY_DIR}/calibration/hausner-levels)
 # ApparentDensity on a tiny cup (0.35 x 0.17 mm, 0.32 mm deep, Bo 4, 3 taps; about 7 s of CPU): the
 # stored reference, and killed after a restart file and resumed (the blade's and the taps' motion
 # are set again from the driver's state): bit-identical to the run never stopped.
