@@ -35,6 +35,12 @@ std::size_t ParticleStore::add(const Vec3& x, const Vec3& v, double r, double de
 
 void ParticleStore::permute(const std::vector<std::uint32_t>& newToOld) {
   std::vector<Vec3> v3;
+  // the predicted velocities, when set (particles added since the last first half-kick have none yet)
+  for (auto* predicted : {&predictedVelocity, &predictedAngularVelocity})
+    if (!predicted->empty()) {
+      predicted->resize(size(), Vec3::Zero());
+      keepSlots(*predicted, newToOld, v3);
+    }
   keepSlots(position, newToOld, v3);
   keepSlots(velocity, newToOld, v3);
   keepSlots(angularVelocity, newToOld, v3);
@@ -69,7 +75,7 @@ double ParticleStore::volume(std::size_t i) const {
 
 void ParticleStore::shrinkToFit() {
   for (auto* v : {&position, &velocity, &angularVelocity, &force, &torque, &nonConservativeForce, &dampingForce,
-                  &rollingTorque}) v->shrink_to_fit();
+                  &rollingTorque, &predictedVelocity, &predictedAngularVelocity}) v->shrink_to_fit();
   for (auto* v : {&radius, &mass, &inverseMass, &inverseInertia}) v->shrink_to_fit();
   species.shrink_to_fit();
   id.shrink_to_fit();
@@ -78,7 +84,8 @@ void ParticleStore::shrinkToFit() {
 std::size_t ParticleStore::memoryBytes() const {
   return sizeof(Vec3) * (position.capacity() + velocity.capacity() + angularVelocity.capacity() + force.capacity() +
                          torque.capacity() + nonConservativeForce.capacity() + dampingForce.capacity() +
-                         rollingTorque.capacity()) +
+                         rollingTorque.capacity() + predictedVelocity.capacity() +
+                         predictedAngularVelocity.capacity()) +
          sizeof(double) * (radius.capacity() + mass.capacity() + inverseMass.capacity() + inverseInertia.capacity()) +
          sizeof(std::uint32_t) * species.capacity() + sizeof(std::uint64_t) * id.capacity();
 }
@@ -92,6 +99,8 @@ void ParticleStore::clear() {
   nonConservativeForce.clear();
   dampingForce.clear();
   rollingTorque.clear();
+  predictedVelocity.clear();
+  predictedAngularVelocity.clear();
   radius.clear();
   mass.clear();
   inverseMass.clear();

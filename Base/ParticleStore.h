@@ -20,6 +20,10 @@ class ParticleStore {
   std::vector<Vec3> nonConservativeForce;  // dashpot and friction part of `force` (energy bookkeeping)
   std::vector<Vec3> dampingForce;          // its normal-dashpot part
   std::vector<Vec3> rollingTorque;         // the rolling-friction part of `torque`
+  // The full-step velocities the dashpots see with --dashpot-velocity predicted, set by the first
+  // half-kick of each step (the angular ones only when the law has torques); empty otherwise.
+  std::vector<Vec3> predictedVelocity;
+  std::vector<Vec3> predictedAngularVelocity;
   std::vector<double> radius;
   std::vector<double> mass;
   std::vector<double> inverseMass;

@@ -14,7 +14,8 @@ template <class Law>
 class ContactForceEngine final : public ForceEngine {
  public:
   using History = typename Law::History;
-  explicit ContactForceEngine(std::size_t walls) : wallContacts_(walls) {}
+  explicit ContactForceEngine(std::size_t walls, DashpotVelocity dashpots = DashpotVelocity::halfStep)
+      : dashpots_(dashpots), wallContacts_(walls) {}
 
   std::string describe() const override { return Law::describe(); }
   bool keepsHistory() const override { return Law::hasHistory; }
@@ -33,8 +34,9 @@ class ContactForceEngine final : public ForceEngine {
 
   OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters& pair, double radiusI,
                                  double radiusJ, double speed) const override {
-    return Law::NormalModel::collision(mixed, pair, radiusI, radiusJ, speed);
+    return Law::NormalModel::collision(mixed, pair, radiusI, radiusJ, speed, dashpots_);
   }
+  DashpotVelocity dashpotVelocity() const override { return dashpots_; }
 
   void addContactForces(ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
                         const Walls& walls, double dt, double largestRadius, Dissipation& dissipation,
@@ -42,10 +44,15 @@ class ContactForceEngine final : public ForceEngine {
     if constexpr (Law::hasHistory)
       if (pairHistory_.size() != nl.pairs()) throw std::logic_error("the pairs' history does not match the list");
     if (wallContacts_.size() < walls.size()) wallContacts_.resize(walls.size());  // walls added since
-    addPairForces<Law>(p, nl, pairHistory_, table, box, dt, dissipation, tally, scratch, pool);
-    for (std::size_t w = 0; w < walls.size(); ++w)
-      addWallForces<Law>(p, *walls[w], std::uint32_t(w), wallContacts_[w], table, dt, largestRadius, dissipation,
-                         tally, pool);
+    if (dashpots_ == DashpotVelocity::predicted) {
+      if (p.predictedVelocity.size() != p.size() || (Law::torques && p.predictedAngularVelocity.size() != p.size()))
+        throw std::logic_error("predicted dashpots without the predicted velocities");
+      addForces<DashpotVelocity::predicted>(p, nl, table, box, walls, dt, largestRadius, dissipation, tally, scratch,
+                                            pool);
+    } else {
+      addForces<DashpotVelocity::halfStep>(p, nl, table, box, walls, dt, largestRadius, dissipation, tally, scratch,
+                                           pool);
+    }
   }
 
   double storedEnergy(const ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table,
@@ -132,6 +139,17 @@ class ContactForceEngine final : public ForceEngine {
   std::vector<History>& pairHistory() { return pairHistory_; }
 
  private:
+  template <DashpotVelocity Dashpots>
+  void addForces(ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
+                 const Walls& walls, double dt, double largestRadius, Dissipation& dissipation, ForceTally& tally,
+                 PairPassScratch& scratch, ThreadPool& pool) {
+    addPairForces<Law, Dashpots>(p, nl, pairHistory_, table, box, dt, dissipation, tally, scratch, pool);
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      addWallForces<Law, Dashpots>(p, *walls[w], std::uint32_t(w), wallContacts_[w], table, dt, largestRadius,
+                                   dissipation, tally, pool);
+  }
+
+  DashpotVelocity dashpots_;
   std::vector<History> pairHistory_;  // one per listed pair (empty when the law keeps none)
   std::vector<WallContacts<History>> wallContacts_;  // one per wall
 };

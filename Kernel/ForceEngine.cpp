@@ -17,12 +17,15 @@ void checkNamedModels(const ContactLawChoice& choice) {
 }
 }  // namespace
 
-std::unique_ptr<ForceEngine> makeForceEngine(const ContactLawChoice& choice, std::size_t walls) {
+std::unique_ptr<ForceEngine> makeForceEngine(const ContactLawChoice& choice, std::size_t walls,
+                                             DashpotVelocity dashpots) {
   std::unique_ptr<ForceEngine> engine;
   const bool known = NormalModels::pick(choice.normal, [&](auto normal) {
     using N = decltype(normal);
     checkNamedModels<N>(choice);
-    withContactLawOf<N>(choice, [&](auto law) { engine = std::make_unique<ContactForceEngine<decltype(law)>>(walls); });
+    withContactLawOf<N>(choice, [&](auto law) {
+      engine = std::make_unique<ContactForceEngine<decltype(law)>>(walls, dashpots);
+    });
   });
   if (!known)
     throw std::invalid_argument("option --normal: '" + choice.normal + "' is not a model; allowed: " +

@@ -37,9 +37,10 @@ class ForceEngine {
   // to `largestRadius` (0 without cohesion range).
   virtual double largestRange(const SpeciesTable& table, double largestRadius) const = 0;
   // Collision time, restitution and stable time step of a pair (radiusJ = 0: a wall) of these
-  // constants at impact speed `speed` (the linear law's do not depend on it).
+  // constants at impact speed `speed` (the linear law's do not depend on it), with the run's dashpots.
   virtual OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters& pair, double radiusI,
                                          double radiusJ, double speed) const = 0;
+  virtual DashpotVelocity dashpotVelocity() const = 0;
 
   // The forces, torques and dissipation of all contacts of one step (pairs, then walls in order).
   virtual void addContactForces(ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table,
@@ -64,8 +65,10 @@ class ForceEngine {
   virtual void readState(RestartReader& r) = 0;
 };
 
-// The engine of the law `choice` composes, for a scene of `walls` walls; throws std::invalid_argument
-// naming the option when the models are unknown or do not go together.
-std::unique_ptr<ForceEngine> makeForceEngine(const ContactLawChoice& choice, std::size_t walls);
+// The engine of the law `choice` composes, for a scene of `walls` walls, with dashpots that see
+// `dashpots`; throws std::invalid_argument naming the option when the models are unknown or do
+// not go together.
+std::unique_ptr<ForceEngine> makeForceEngine(const ContactLawChoice& choice, std::size_t walls,
+                                             DashpotVelocity dashpots = DashpotVelocity::halfStep);
 
 }  // namespace dpm

@@ -18,6 +18,7 @@
 #include "Kernel/VectorPath.h"
 #include "Kernel/WallContacts.h"
 #include "Species/ContactLaw.h"
+#include "Species/DashpotVelocity.h"
 #include "Species/LinearViscoelastic.h"
 #include "Species/ReversibleAdhesion.h"
 #include "Species/RollingFriction.h"
@@ -40,7 +41,7 @@ inline void noteOverlap(double overlap, double smallerRadius, std::uint32_t i, s
     tally.maxOverlapAtWall = wall;
   }
 }
-template <class Law>
+template <class Law, DashpotVelocity Dashpots>
 inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCandidate& c) {
   const std::uint32_t i = c.particle;
   ContactGeometry g;
@@ -48,12 +49,22 @@ inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCan
   g.overlap = c.overlap;
   g.effectiveRadius = p.radius[i];
   const Vec3 vrel = p.velocity[i] - c.wallVelocity;
-  g.overlapRate = -vrel.dot(g.normal);
   g.armI = p.radius[i] - 0.5 * c.overlap;
   g.armJ = 0.0;
   if constexpr (Law::needsMass) g.effectiveMass = p.mass[i];
   if constexpr (Law::sliding) g.contactVelocity = vrel - g.armI * p.angularVelocity[i].cross(g.normal);
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - c.wallSpin;
+  if constexpr (Dashpots == DashpotVelocity::predicted) {
+    const Vec3 predicted = p.predictedVelocity[i] - c.wallVelocity;
+    g.overlapRate = -predicted.dot(g.normal);
+    if constexpr (Law::sliding)
+      g.dashpotContactVelocity = predicted - g.armI * p.predictedAngularVelocity[i].cross(g.normal);
+    if constexpr (Law::rolling) g.dashpotSpin = p.predictedAngularVelocity[i] - c.wallSpin;
+  } else {
+    g.overlapRate = -vrel.dot(g.normal);
+    if constexpr (Law::sliding) g.dashpotContactVelocity = g.contactVelocity;
+    if constexpr (Law::rolling) g.dashpotSpin = g.relativeSpin;
+  }
   return g;
 }
 }  // namespace detail
@@ -77,7 +88,7 @@ struct PairPassScratch {
 namespace detail {
 // Response of listed pair k = (i, partner[k]) with history h; false when the pair does not
 // interact (its history, if any, is released and its energy added to `dissipated`).
-template <class Law>
+template <class Law, DashpotVelocity Dashpots>
 inline bool pairResponse(const ParticleStore& p, const NeighbourList& nl, const PairParameters& pp, std::size_t i,
                          std::uint32_t k, const PeriodicBox& box, double dt, typename Law::History& h,
                          ContactResponse& resp, double& dissipated, double& dissipatedRolling, ForceTally& tally) {
@@ -100,12 +111,24 @@ inline bool pairResponse(const ParticleStore& p, const NeighbourList& nl, const 
   g.effectiveRadius = Law::hasRange ? reff : ri * rj / sumR;
   if constexpr (Law::needsMass) g.effectiveMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
   const Vec3 vrel = p.velocity[i] - p.velocity[j];
-  g.overlapRate = -vrel.dot(g.normal);
   g.armI = ri - 0.5 * g.overlap;
   g.armJ = rj - 0.5 * g.overlap;
   if constexpr (Law::sliding)
     g.contactVelocity = vrel - (g.armI * p.angularVelocity[i] + g.armJ * p.angularVelocity[j]).cross(g.normal);
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
+  if constexpr (Dashpots == DashpotVelocity::predicted) {
+    const Vec3 predicted = p.predictedVelocity[i] - p.predictedVelocity[j];
+    g.overlapRate = -predicted.dot(g.normal);
+    if constexpr (Law::sliding)
+      g.dashpotContactVelocity =
+          predicted -
+          (g.armI * p.predictedAngularVelocity[i] + g.armJ * p.predictedAngularVelocity[j]).cross(g.normal);
+    if constexpr (Law::rolling) g.dashpotSpin = p.predictedAngularVelocity[i] - p.predictedAngularVelocity[j];
+  } else {
+    g.overlapRate = -vrel.dot(g.normal);
+    if constexpr (Law::sliding) g.dashpotContactVelocity = g.contactVelocity;
+    if constexpr (Law::rolling) g.dashpotSpin = g.relativeSpin;
+  }
   Law::respond(pp, g, dt, h, resp);
   dissipated += resp.dissipated;
   dissipatedRolling += resp.dissipatedRolling;
@@ -175,15 +198,17 @@ PairSprings pairSprings(std::vector<typename Law::History>& history) {
 // The pair pass, block by block in parallel. The forces on a particle are summed in one fixed
 // order, whatever the number of threads: its share of each pair with a lower slot of its own
 // block (ascending), its own pairs (partners ascending), then (after the walls) its shares of the
-// crossing pairs, added by addCrossingShares.
-template <class Law>
+// crossing pairs, added by addCrossingShares. With predicted dashpots the particles' predicted
+// velocities must be set (the first half-kick sets them).
+template <class Law, DashpotVelocity Dashpots = DashpotVelocity::halfStep>
 void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typename Law::History>& history,
                    const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
                    ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
 #if DPM_HAS_AVX2
   if constexpr (linearFamily<Law>)
     if (vectorPath() == VectorPath::avx2)
-      return addLinearPairForcesAvx2<Law::sliding, Law::rolling, Law::adhesion>(
+      return addLinearPairForcesAvx2<Law::sliding, Law::rolling, Law::adhesion,
+                                     Dashpots == DashpotVelocity::predicted>(
           p, nl, pairSprings<Law>(history), table, box, dt, dissipation, tally, scratch, pool);
 #endif
   const std::size_t n = p.size(), ns = table.size(), blockSize = nl.blockSize();
@@ -203,7 +228,8 @@ void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typena
         ContactResponse resp;
         typename Law::History none;
         typename Law::History& h = Law::hasHistory ? history[k] : none;
-        const bool acts = detail::pairResponse<Law>(p, nl, row[p.species[j]], i, k, box, dt, h, resp, di, dri, mine);
+        const bool acts =
+            detail::pairResponse<Law, Dashpots>(p, nl, row[p.species[j]], i, k, box, dt, h, resp, di, dri, mine);
         if (k < crossingStart) {  // the partner's sums belong to this thread
           if (!acts) continue;
           p.force[j] -= resp.force;
@@ -265,7 +291,7 @@ double wallRange(const SpeciesTable& table, std::uint32_t wallSpecies, double la
 // Forces of one wall, in parallel chunks of slots: each chunk finds its contacts, takes the history
 // of its old contacts (sorted by slot, as are the candidates) and releases those that ended; the
 // chunks' lists, work and overlaps are then joined in slot order.
-template <class Law>
+template <class Law, DashpotVelocity Dashpots = DashpotVelocity::halfStep>
 void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex,
                    WallContacts<typename Law::History>& wc,
                    const SpeciesTable& table, double dt, double largestRadius, Dissipation& dissipation,
@@ -303,7 +329,7 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex,
           if constexpr (Law::hasHistory) h = wc.history[old];
           ++old;
         }
-        const ContactGeometry g = detail::wallGeometry<Law>(p, c);
+        const ContactGeometry g = detail::wallGeometry<Law, Dashpots>(p, c);
         ContactResponse resp;
         Law::respond(pp, g, dt, h, resp);
         p.force[i] += resp.force;

@@ -12,9 +12,11 @@ namespace dpm {
 
 namespace {
 
+template <bool Predict>
 void firstHalfScalar(const KickArrays& a, std::size_t first, std::size_t last, double dt, const Vec3& gravity) {
   for (std::size_t i = first; i < last; ++i) {
     kick::one(a, i, 0.5 * dt);
+    if constexpr (Predict) kick::predict(a, i, 0.5 * dt);
     kick::driftAndReset(a, i, dt, gravity);
   }
 }
@@ -91,8 +93,23 @@ DPM_AVX2 inline Quad kick4(const KickArrays& a, std::size_t i, double halfStep) 
   return v1;
 }
 
+// kick::predict for slots i to i + 3, whose half-kick gave them the velocities v1.
+template <bool Spin>
+DPM_AVX2 inline void predict4(const KickArrays& a, std::size_t i, double halfStep, const Quad& v1) {
+  const std::size_t k = 3 * i;
+  const __m256d h = _mm256_set1_pd(halfStep);
+  store4(a.predictedVelocity + k,
+         v1 + spread(_mm256_mul_pd(h, _mm256_loadu_pd(a.inverseMass + i))) * load4(a.force + k));
+  if constexpr (Spin)
+    store4(a.predictedAngularVelocity + k, load4(a.angularVelocity + k) +
+                                               spread(_mm256_mul_pd(h, _mm256_loadu_pd(a.inverseInertia + i))) *
+                                                   load4(a.torque + k));
+}
+
 // (The sweeps take a copy of the pointers: the vector stores may alias anything, a KickArrays in
 // memory included, and would have the pointers reloaded after each.)
+// Predict: 0 none, 1 the velocities, 2 the velocities and the spins.
+template <int Predict>
 DPM_AVX2 void firstHalfAvx2(const KickArrays& arrays, std::size_t first, std::size_t last, double dt,
                             const Vec3& gravity) {
   const KickArrays a = arrays;
@@ -105,12 +122,13 @@ DPM_AVX2 void firstHalfAvx2(const KickArrays& arrays, std::size_t first, std::si
   for (; i + 4 <= last; i += 4) {
     const std::size_t k = 3 * i;
     const Quad v1 = kick4(a, i, 0.5 * dt);
+    if constexpr (Predict > 0) predict4<Predict == 2>(a, i, 0.5 * dt, v1);
     store4(a.position + k, load4(a.position + k) + step * v1);
     store4(a.force + k, spread(_mm256_loadu_pd(a.mass + i)) * g);
     for (double* reset : {a.nonConservativeForce, a.dampingForce, a.torque, a.rollingTorque})
       store4(reset + k, {zero, zero, zero});
   }
-  firstHalfScalar(a, i, last, dt, gravity);
+  firstHalfScalar<(Predict > 0)>(a, i, last, dt, gravity);
 }
 
 // The crossing shares of the slots in [first, last) that have some (NeighbourList::crossingReceivers),
@@ -160,10 +178,16 @@ DPM_AVX2 void secondHalfAvx2(const KickArrays& arrays, const NeighbourList& nl, 
 }  // namespace
 
 void firstHalfSweep(const KickArrays& a, std::size_t first, std::size_t last, double dt, const Vec3& gravity) {
+  const int predict = a.predictedVelocity ? (a.predictedAngularVelocity ? 2 : 1) : 0;
 #if DPM_HAS_AVX2
-  if (vectorPath() == VectorPath::avx2) return firstHalfAvx2(a, first, last, dt, gravity);
+  if (vectorPath() == VectorPath::avx2) {
+    if (predict == 0) return firstHalfAvx2<0>(a, first, last, dt, gravity);
+    if (predict == 1) return firstHalfAvx2<1>(a, first, last, dt, gravity);
+    return firstHalfAvx2<2>(a, first, last, dt, gravity);
+  }
 #endif
-  firstHalfScalar(a, first, last, dt, gravity);
+  if (predict == 0) firstHalfScalar<false>(a, first, last, dt, gravity);
+  else firstHalfScalar<true>(a, first, last, dt, gravity);
 }
 
 void secondHalfSweep(const KickArrays& a, ParticleStore& p, const NeighbourList& nl, const PairPassScratch& scratch,

@@ -27,7 +27,8 @@ struct PairSprings {
 };
 
 #if DPM_HAS_AVX2
-template <bool Sliding, bool Rolling, bool Adhesion>
+// Predicted: the dashpots see the particles' predicted velocities (--dashpot-velocity predicted).
+template <bool Sliding, bool Rolling, bool Adhesion, bool Predicted>
 void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const PairSprings& springs,
                              const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
                              ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool);

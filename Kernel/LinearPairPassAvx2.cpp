@@ -93,16 +93,17 @@ struct SpringStep {
   V released;
 };
 DPM_AVX2 inline SpringStep advanceSpring(V stiffness, V damping, V friction, V repulsive, const V3& normal,
-                                         const V3& velocity, V dt, V3 spring, V storedBefore) {
+                                         const V3& velocity, const V3& dashpotVelocity, V dt, V3 spring,
+                                         V storedBefore) {
   spring = spring - dot(normal, spring) * normal;
   spring = spring + dt * velocity;
-  V3 f = negate(stiffness) * spring - damping * velocity;
+  V3 f = negate(stiffness) * spring - damping * dashpotVelocity;
   const V limit = friction * absolute(repulsive);
   const V f2 = dot(f, f);
   const V yields = compare<_CMP_GT_OQ>(f2, limit * limit);
   if (_mm256_movemask_pd(yields)) {
     const V3 truncated = (limit / _mm256_sqrt_pd(f2)) * f;
-    spring = pick(yields, negate(truncated + damping * velocity) / stiffness, spring);
+    spring = pick(yields, negate(truncated + damping * dashpotVelocity) / stiffness, spring);
     f = pick(yields, truncated, f);
   }
   const V storedAfter = splat(0.5) * stiffness * dot(spring, spring);
@@ -116,7 +117,8 @@ struct GroupResponse {
   int acts;  // bit l: lane l interacts
 };
 
-template <bool Sliding, bool Rolling, bool Adhesion>
+// Predicted: the dashpots see the particles' predicted velocities (DashpotVelocity::predicted).
+template <bool Sliding, bool Rolling, bool Adhesion, bool Predicted>
 struct LinearPairPass {
   static constexpr bool torques = Sliding || Rolling, history = Sliding || Rolling;
   ParticleStore& p;
@@ -189,7 +191,16 @@ struct LinearPairPass {
       V3 vrel = gather(at);
       for (int l = 0; l < 4; ++l) at[l] = velocity + 3 * std::size_t(j[l]);
       vrel = vrel - gather(at);
-      const V rate = negate(dot(vrel, n));
+      V rate = negate(dot(vrel, n));
+      V3 predictedVrel{};  // with predicted dashpots: the relative velocity they see
+      if constexpr (Predicted) {
+        const double* predicted = reinterpret_cast<const double*>(p.predictedVelocity.data());
+        for (int l = 0; l < 4; ++l) at[l] = predicted + 3 * std::size_t(i[l]);
+        predictedVrel = gather(at);
+        for (int l = 0; l < 4; ++l) at[l] = predicted + 3 * std::size_t(j[l]);
+        predictedVrel = predictedVrel - gather(at);
+        rate = negate(dot(predictedVrel, n));
+      }
       // normal: the spring-dashpot while overlapping, the adhesion
       const V touching = compare<_CMP_GT_OQ>(overlap, zero);
       const V damping = pick(touching, lp.normalDamping * rate, zero);
@@ -214,12 +225,27 @@ struct LinearPairPass {
         const V3 wi = gather(at);
         for (int l = 0; l < 4; ++l) at[l] = spin + 3 * std::size_t(j[l]);
         const V3 wj = gather(at);
+        V3 predictedWi{}, predictedWj{};
+        if constexpr (Predicted) {
+          const double* predicted = reinterpret_cast<const double*>(p.predictedAngularVelocity.data());
+          for (int l = 0; l < 4; ++l) at[l] = predicted + 3 * std::size_t(i[l]);
+          predictedWi = gather(at);
+          for (int l = 0; l < 4; ++l) at[l] = predicted + 3 * std::size_t(j[l]);
+          predictedWj = gather(at);
+        }
         const V dtLanes = splat(dt);
         if constexpr (Sliding) {
           const V3 contactVelocity = vrel - cross(armI * wi + armJ * wj, n);
           const V3 tangential = contactVelocity - dot(n, contactVelocity) * n;
-          const SpringStep s = advanceSpring(lp.slidingStiffness, lp.slidingDamping, lp.slidingFriction, repulsive, n,
-                                             tangential, dtLanes, slidingSpring, slidingBefore);
+          SpringStep s;
+          if constexpr (Predicted) {
+            const V3 v = predictedVrel - cross(armI * predictedWi + armJ * predictedWj, n);
+            s = advanceSpring(lp.slidingStiffness, lp.slidingDamping, lp.slidingFriction, repulsive, n, tangential,
+                              v - dot(n, v) * n, dtLanes, slidingSpring, slidingBefore);
+          } else {
+            s = advanceSpring(lp.slidingStiffness, lp.slidingDamping, lp.slidingFriction, repulsive, n, tangential,
+                              tangential, dtLanes, slidingSpring, slidingBefore);
+          }
           contactDissipated = s.released;
           force = force + s.force;
           nonConservative = nonConservative + s.force;
@@ -231,8 +257,14 @@ struct LinearPairPass {
         if constexpr (Rolling) {
           const V arm = splat(2.0) * reff;
           const V3 rollingVelocity = arm * cross(wi - wj, n);
-          const SpringStep s = advanceSpring(lp.rollingStiffness, lp.rollingDamping, lp.rollingFriction, repulsive, n,
-                                             rollingVelocity, dtLanes, rollingSpring, rollingBefore);
+          SpringStep s;
+          if constexpr (Predicted)
+            s = advanceSpring(lp.rollingStiffness, lp.rollingDamping, lp.rollingFriction, repulsive, n,
+                              rollingVelocity, arm * cross(predictedWi - predictedWj, n), dtLanes, rollingSpring,
+                              rollingBefore);
+          else
+            s = advanceSpring(lp.rollingStiffness, lp.rollingDamping, lp.rollingFriction, repulsive, n,
+                              rollingVelocity, rollingVelocity, dtLanes, rollingSpring, rollingBefore);
           contactDissipated = contactDissipated + s.released;
           contactRolling = zero + s.released;
           const V3 torque = arm * cross(n, s.force);
@@ -393,7 +425,7 @@ struct LinearPairPass {
 
 }  // namespace
 
-template <bool Sliding, bool Rolling, bool Adhesion>
+template <bool Sliding, bool Rolling, bool Adhesion, bool Predicted>
 void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const PairSprings& springs,
                              const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
                              ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
@@ -401,7 +433,7 @@ void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const Pa
   const PairParameters* pairs = table.pairData();
   sizeBuffer(scratch.shares, nl.crossingPairs());
   scratch.tallies.assign(std::size_t(pool.size()), tally);
-  const LinearPairPass<Sliding, Rolling, Adhesion> pass{p, nl, springs, box, dt};
+  const LinearPairPass<Sliding, Rolling, Adhesion, Predicted> pass{p, nl, springs, box, dt};
   pool.parallelFor(nl.blocks(), 1, [&](std::size_t firstBlock, std::size_t lastBlock, int worker) {
     const std::size_t firstSlot = std::min(n, firstBlock * blockSize), lastSlot = std::min(n, lastBlock * blockSize);
     pass.slots(firstSlot, lastSlot, pairs, ns, scratch, dissipation, scratch.tallies[std::size_t(worker)]);
@@ -409,18 +441,22 @@ void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const Pa
   for (const ForceTally& t : scratch.tallies) tally.merge(t);
 }
 
-#define DPM_LINEAR_PAIR_PASS(S, R, A)                                                                              \
-  template void addLinearPairForcesAvx2<S, R, A>(ParticleStore&, const NeighbourList&, const PairSprings&,       \
-                                                 const SpeciesTable&, const PeriodicBox&, double, Dissipation&,    \
-                                                 ForceTally&, PairPassScratch&, ThreadPool&);
-DPM_LINEAR_PAIR_PASS(false, false, false)
-DPM_LINEAR_PAIR_PASS(false, false, true)
-DPM_LINEAR_PAIR_PASS(false, true, false)
-DPM_LINEAR_PAIR_PASS(false, true, true)
-DPM_LINEAR_PAIR_PASS(true, false, false)
-DPM_LINEAR_PAIR_PASS(true, false, true)
-DPM_LINEAR_PAIR_PASS(true, true, false)
-DPM_LINEAR_PAIR_PASS(true, true, true)
+#define DPM_LINEAR_PAIR_PASS(S, R, A, P)                                                                           \
+  template void addLinearPairForcesAvx2<S, R, A, P>(ParticleStore&, const NeighbourList&, const PairSprings&,    \
+                                                    const SpeciesTable&, const PeriodicBox&, double, Dissipation&, \
+                                                    ForceTally&, PairPassScratch&, ThreadPool&);
+#define DPM_LINEAR_PAIR_PASSES(P)             \
+  DPM_LINEAR_PAIR_PASS(false, false, false, P) \
+  DPM_LINEAR_PAIR_PASS(false, false, true, P)  \
+  DPM_LINEAR_PAIR_PASS(false, true, false, P)  \
+  DPM_LINEAR_PAIR_PASS(false, true, true, P)   \
+  DPM_LINEAR_PAIR_PASS(true, false, false, P)  \
+  DPM_LINEAR_PAIR_PASS(true, false, true, P)   \
+  DPM_LINEAR_PAIR_PASS(true, true, false, P)   \
+  DPM_LINEAR_PAIR_PASS(true, true, true, P)
+DPM_LINEAR_PAIR_PASSES(false)
+DPM_LINEAR_PAIR_PASSES(true)
+#undef DPM_LINEAR_PAIR_PASSES
 #undef DPM_LINEAR_PAIR_PASS
 
 }  // namespace dpm

@@ -71,6 +71,10 @@ void Simulation::addKernelOptions(Options& o) {
         "linear with linear, sjkr with hertz", models(CohesionModels::nameList(), true));
   o.add("impact-speed", impactSpeed_, "m/s", "impact speed at which the Hertz law's collision time (for "
         "--time-step-ratio) and stable time step are taken", Range::above(0.0));
+  o.add("dashpot-velocity", dashpotVelocityName_, "velocity the dashpots (normal, sliding, rolling) see: half-step "
+        "(v(t + dt/2), as MercuryDPM and LIGGGHTS; restitution first order in dt) or predicted (v(t + dt/2) + dt/2 "
+        "a(t), second order; 24 B more per particle, 48 B with friction, and a smaller stable time step)",
+        dashpotVelocityNames());
 }
 
 bool Simulation::configure(int argc, const char* const* argv) {
@@ -78,6 +82,7 @@ bool Simulation::configure(int argc, const char* const* argv) {
   addKernelOptions(*options_);
   addOptions(*options_);
   if (!options_->parse(argc, argv)) return false;
+  dashpots_ = dashpotVelocityOf(dashpotVelocityName_);
   random_.seed(std::uint64_t(seed_));
   pool_ = std::make_unique<ThreadPool>(threads_);
   return true;
@@ -175,7 +180,17 @@ void Simulation::updateLargestRadius() {
 
 void Simulation::resetForces(std::size_t i) { kick::resetForces(KickArrays(particles_, dissipation_), i, gravity_); }
 
+void Simulation::sizePredictedVelocities() {
+  if (dashpotVelocity() != DashpotVelocity::predicted) return;
+  particles_.predictedVelocity.resize(particles_.size());
+  if (engine_->producesTorques()) particles_.predictedAngularVelocity.resize(particles_.size());
+}
+
 void Simulation::initialForces() {
+  // at t = 0 the velocities are full-step ones: the predicted dashpots see them as they are
+  sizePredictedVelocities();
+  if (!particles_.predictedVelocity.empty()) particles_.predictedVelocity = particles_.velocity;
+  if (!particles_.predictedAngularVelocity.empty()) particles_.predictedAngularVelocity = particles_.angularVelocity;
   pool_->parallelFor(particles_.size(), 2048, [&](std::size_t first, std::size_t last, int) {
     for (std::size_t i = first; i < last; ++i) resetForces(i);
   });
@@ -232,6 +247,8 @@ void Simulation::addExternalForce(std::size_t i, const Vec3& f) {
 
 void Simulation::firstHalfKickAndDrift() {
   const double dt = timeStep_;
+  sizePredictedVelocities();
+  const bool predict = !particles_.predictedVelocity.empty();
   withExternalForces([&](auto external) {
     pool_->parallelFor(particles_.size(), 1024, [&](std::size_t first, std::size_t last, int) {
       const KickArrays a(particles_, dissipation_);
@@ -243,6 +260,7 @@ void Simulation::firstHalfKickAndDrift() {
           kick::one(a, i, 0.5 * dt);
           externalWork_[i] += 0.25 * dt * externalForce_[i].dot(v0 + particles_.velocity[i]);
           externalForce_[i].setZero();
+          if (predict) kick::predict(a, i, 0.5 * dt);
           kick::driftAndReset(a, i, dt, gravity_);
         }
       }

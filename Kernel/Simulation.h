@@ -118,6 +118,8 @@ class Simulation {
   const ForceEngine& forceEngine() const { return *engine_; }  // from solve() on
   // --normal: the normal force model the species must be made for ("linear" or "hertz")
   const std::string& normalModel() const { return lawChoice_.normal; }
+  // --dashpot-velocity: the velocity the dashpots see (Species/DashpotVelocity.h)
+  DashpotVelocity dashpotVelocity() const { return dashpots_; }
   // The impact speed the Hertz collision time and time step refer to, unless --impact-speed is given.
   void setImpactSpeed(double speed) {
     if (!options().given("impact-speed")) impactSpeed_ = speed;
@@ -186,6 +188,9 @@ class Simulation {
   // driver's external forces; the second half-kick, which adds the pairs' shares that cross into
   // a later block first (one sweep over memory less each).
   void firstHalfKickAndDrift();
+  // With predicted dashpots: the arrays of the predicted velocities sized to the particles (the
+  // angular ones only when the law has torques); nothing otherwise.
+  void sizePredictedVelocities();
   void computeContactForces();
   void secondHalfKick();
   void initialForces();  // the same forces at the start, before the first step
@@ -208,6 +213,8 @@ class Simulation {
   NeighbourList neighbours_;
   Vec3 gravity_ = Vec3(0.0, 0.0, -standardGravity);
   ContactLawChoice lawChoice_;         // --normal, --tangential, --rolling, --cohesion
+  std::string dashpotVelocityName_ = "half-step";  // --dashpot-velocity
+  DashpotVelocity dashpots_ = DashpotVelocity::halfStep;  // its value, from configure() on
   std::unique_ptr<ForceEngine> engine_;  // the law's forces and contact history, from solve() on
   double impactSpeed_ = 1.0;            // --impact-speed: the Hertz collision time and time step refer to it
   bool structureChanged_ = true;

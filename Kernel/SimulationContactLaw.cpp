@@ -15,7 +15,7 @@ void Simulation::chooseContactLaw() {
   choice.usesRolling = species_.usesRolling();
   choice.usesCohesion = species_.usesAdhesion();
   try {
-    engine_ = makeForceEngine(choice, walls_.size());
+    engine_ = makeForceEngine(choice, walls_.size(), dashpotVelocity());
   } catch (const std::invalid_argument& e) {
     throw OptionError(e.what());
   }
@@ -77,11 +77,13 @@ void Simulation::resolveTimeStep() {
   summary_.set("collision_time_shortest", shortest);
   summary_.set("time_step_stability_limit", stable);
   if (!(timeStep_ <= stable) && !force_) {
+    const bool predicted = dashpotVelocity() == DashpotVelocity::predicted;
     std::ostringstream msg;
     msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step " << timeStep_
         << " s exceeds the stability limit " << stable << " s of the smallest particles (ratio "
-        << stable / shortest << " of the shortest collision time " << shortest
-        << " s); choose a smaller step, or --force to run anyway";
+        << stable / shortest << " of the shortest collision time " << shortest << " s"
+        << (predicted ? ", with --dashpot-velocity predicted" : "")
+        << "); choose a smaller step, or --force to run anyway";
     throw OptionError(msg.str());
   }
 }

@@ -12,12 +12,17 @@ struct NoHistory {
   bool isZero() const { return true; }
 };
 
+// The velocities come twice where a spring and a dashpot both use them: the springs' increments
+// take the half-step velocities (the mean over the step), the dashpots those of the Kernel's
+// --dashpot-velocity (Species/DashpotVelocity.h); with its default the two are the same.
 struct ContactGeometry {
   Vec3 normal;            // unit vector from partner j (or the wall) to particle i
   double overlap;         // R_i + R_j - distance (> 0 when touching)
-  double overlapRate;     // d(overlap)/dt = -(v_i - v_j) . normal
-  Vec3 contactVelocity;   // velocity of i's surface at the contact point relative to j's surface
-  Vec3 relativeSpin;      // w_i - w_j
+  double overlapRate;     // d(overlap)/dt = -(v_i - v_j) . normal, as the normal dashpot sees it
+  Vec3 contactVelocity;   // velocity of i's surface at the contact point relative to j's surface (the springs')
+  Vec3 relativeSpin;      // w_i - w_j (the rolling spring's)
+  Vec3 dashpotContactVelocity;  // contactVelocity as the tangential dashpot sees it
+  Vec3 dashpotSpin;             // relativeSpin as the rolling dashpot (or torque) sees it
   double armI, armJ;      // centre to contact point (armJ = 0 against a wall)
   double effectiveRadius; // R_i R_j / (R_i + R_j), or R_i against a wall
   double effectiveMass;   // m_i m_j / (m_i + m_j), or m_i against a wall (set when the law needs it)

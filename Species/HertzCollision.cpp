@@ -41,7 +41,7 @@ double hertzRestitution(double dampingFactor) {
 }
 
 OscillatorProperties hertzCollision(const PairParameters& p, double density, double radiusI, double radiusJ,
-                                    double speed) {
+                                    double speed, DashpotVelocity dashpots) {
   const bool wall = radiusJ <= 0.0;
   const double mi = sphereMass(radiusI, density), mj = wall ? 0.0 : sphereMass(radiusJ, density);
   const double mass = wall ? mi : mi * mj / (mi + mj);
@@ -56,7 +56,8 @@ OscillatorProperties hertzCollision(const PairParameters& p, double density, dou
   const double a = std::sqrt(reff * hertzMaximumOverlap(p.effectiveModulus, reff, mass, speed));
   const double normalStiffness = 2.0 * p.effectiveModulus * a;
   o.stableTimeStep =
-      oscillator(normalStiffness, p.hertzDampingFactor * std::sqrt(normalStiffness * mass), mass).stableTimeStep;
+      oscillator(normalStiffness, p.hertzDampingFactor * std::sqrt(normalStiffness * mass), mass, dashpots)
+          .stableTimeStep;
   if (p.slidingFriction > 0.0) {  // Mindlin's spring moves the contact point of both partners
     const double invInertiaI = 1.0 / (0.4 * mi * radiusI * radiusI);
     const double invInertiaJ = wall ? 0.0 : 1.0 / (0.4 * mj * radiusJ * radiusJ);
@@ -65,7 +66,7 @@ OscillatorProperties hertzCollision(const PairParameters& p, double density, dou
     const double tangentialStiffness = 8.0 * p.effectiveShearModulus * a;
     o.stableTimeStep = std::min(
         o.stableTimeStep, oscillator(tangentialStiffness, p.hertzDampingFactor * std::sqrt(tangentialStiffness * mass),
-                                     slidingMass).stableTimeStep);
+                                     slidingMass, dashpots).stableTimeStep);
   }
   return o;
 }

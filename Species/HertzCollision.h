@@ -18,6 +18,6 @@ double hertzRestitution(double dampingFactor);
 // the collision time and restitution, and the stability limit of the stiffest mode at the largest
 // overlap (the normal tangent stiffness 2 E* sqrt(R* d) and Mindlin's 8 G* sqrt(R* d)).
 OscillatorProperties hertzCollision(const PairParameters& p, double density, double radiusI, double radiusJ,
-                                    double speed);
+                                    double speed, DashpotVelocity dashpots = DashpotVelocity::halfStep);
 
 }  // namespace dpm

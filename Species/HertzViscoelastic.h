@@ -36,8 +36,8 @@ struct HertzViscoelastic {
     return "";
   }
   static OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters& p, double radiusI,
-                                        double radiusJ, double speed) {
-    return hertzCollision(p, mixed.density, radiusI, radiusJ, speed);
+                                        double radiusJ, double speed, DashpotVelocity dashpots) {
+    return hertzCollision(p, mixed.density, radiusI, radiusJ, speed, dashpots);
   }
 };
 

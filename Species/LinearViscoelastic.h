@@ -26,9 +26,9 @@ struct LinearViscoelastic {
   static std::string refusal(const SpeciesParameters&) { return ""; }
   // t_c, e and the stable step of a pair (radiusJ = 0: a wall), from the closed forms.
   static OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters&, double radiusI,
-                                        double radiusJ, double /*speed*/) {
+                                        double radiusJ, double /*speed*/, DashpotVelocity dashpots) {
     OscillatorProperties o = normalCollision(mixed, radiusI, radiusJ);
-    o.stableTimeStep = stableTimeStep(mixed, radiusI, radiusJ);
+    o.stableTimeStep = stableTimeStep(mixed, radiusI, radiusJ, dashpots);
     return o;
   }
 };

@@ -36,14 +36,15 @@ struct MindlinSliding {
                     ContactResponse& r) {
     const double stiffness = 8.0 * p.effectiveShearModulus * std::sqrt(g.effectiveRadius * g.overlap);
     const double damping = p.hertzDampingFactor * std::sqrt(stiffness * g.effectiveMass);
-    const Vec3 tangentialVelocity = g.contactVelocity - g.normal * g.normal.dot(g.contactVelocity);
+    const Vec3 tangentialVelocity = SlidingFriction::tangential(g.normal, g.contactVelocity);
     const double storedBefore = energy(p, h);
     // no friction while the dashpot pulls (f_n < 0 at the end of a damped contact): a limit mu |f_n|
     // that vanishes and comes back within the contact makes the result depend on the time step
     const double pressing = std::max(repulsiveForce, 0.0);
     const Vec3 f = TangentialSpring::advance(stiffness, damping, p.slidingFriction, pressing, g.normal,
-                                             tangentialVelocity, dt, h.spring, storedBefore, r.dissipated,
-                                             /*dashpotInSpring=*/false);
+                                             tangentialVelocity,
+                                             SlidingFriction::tangential(g.normal, g.dashpotContactVelocity), dt,
+                                             h.spring, storedBefore, r.dissipated, /*dashpotInSpring=*/false);
     h.stiffness = stiffness;
     SlidingFriction::addForce(g, f, r);
   }

@@ -19,7 +19,7 @@ struct RollingConstantTorque {
 
   static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double /*dt*/,
                     History&, ContactResponse& r) {
-    const Vec3 rolling = g.relativeSpin - g.normal * g.normal.dot(g.relativeSpin);
+    const Vec3 rolling = g.dashpotSpin - g.normal * g.normal.dot(g.dashpotSpin);  // a velocity-dependent torque
     const double speed = rolling.norm();
     if (!(speed > 0.0)) return;
     if (!(repulsiveForce > 0.0)) return;  // no torque while the normal dashpot pulls (as for Mindlin)

@@ -26,7 +26,8 @@ struct RollingFriction {
     const Vec3 rollingVelocity = a * g.relativeSpin.cross(g.normal);
     double released = 0.0;
     const Vec3 f = TangentialSpring::advance(p.rollingStiffness, p.rollingDamping, p.rollingFriction, repulsiveForce,
-                                             g.normal, rollingVelocity, dt, h.spring, energy(p, h), released);
+                                             g.normal, rollingVelocity, a * g.dashpotSpin.cross(g.normal), dt,
+                                             h.spring, energy(p, h), released);
     r.dissipated += released;
     r.dissipatedRolling += released;
     const Vec3 torque = a * g.normal.cross(f);

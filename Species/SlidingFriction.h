@@ -19,14 +19,17 @@ struct SlidingFriction {
 
   static void apply(const PairParameters& p, const ContactGeometry& g, double repulsiveForce, double dt, History& h,
                     ContactResponse& r) {
-    const Vec3 tangentialVelocity = g.contactVelocity - g.normal * g.normal.dot(g.contactVelocity);
+    const Vec3 tangentialVelocity = tangential(g.normal, g.contactVelocity);
     const Vec3 f = TangentialSpring::advance(p.slidingStiffness, p.slidingDamping, p.slidingFriction, repulsiveForce,
-                                             g.normal, tangentialVelocity, dt, h.spring, energy(p, h), r.dissipated);
+                                             g.normal, tangentialVelocity, tangential(g.normal, g.dashpotContactVelocity),
+                                             dt, h.spring, energy(p, h), r.dissipated);
     addForce(g, f, r);
   }
   static double energy(const PairParameters& p, const History& h) {
     return 0.5 * p.slidingStiffness * h.spring.squaredNorm();
   }
+  // The part of v in the tangent plane of n.
+  static Vec3 tangential(const Vec3& n, const Vec3& v) { return v - n * n.dot(v); }
   // A tangential force f at the contact point: on i, and its torques on both partners.
   static void addForce(const ContactGeometry& g, const Vec3& f, ContactResponse& r) {
     r.force += f;

@@ -4,6 +4,8 @@
 #include <limits>
 #include <string>
 
+#include "Species/DashpotVelocity.h"
+
 namespace dpm {
 
 struct SpeciesParameters {
@@ -48,7 +50,9 @@ struct OscillatorProperties {
   double stableTimeStep;   // largest stable step of the kick-drift-kick scheme used by the Kernel
   bool overdamped;
 };
-OscillatorProperties oscillator(double stiffness, double damping, double mass);
+// `dashpots`: the velocity the Kernel's dashpots see, on which the stable step depends.
+OscillatorProperties oscillator(double stiffness, double damping, double mass,
+                                DashpotVelocity dashpots = DashpotVelocity::halfStep);
 
 double sphereMass(double radius, double density);
 
@@ -57,6 +61,7 @@ OscillatorProperties normalCollision(const SpeciesParameters& s, double radiusI,
 
 // Largest stable time step over the normal, sliding and rolling modes of a pair
 // (radiusJ = 0: particle against a wall).
-double stableTimeStep(const SpeciesParameters& s, double radiusI, double radiusJ);
+double stableTimeStep(const SpeciesParameters& s, double radiusI, double radiusJ,
+                      DashpotVelocity dashpots = DashpotVelocity::halfStep);
 
 }  // namespace dpm

@@ -190,6 +190,13 @@ add_test(NAME restart.PouringOntoPlateKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
                  ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlate --width 0.3e-3 --powder-volume 0.02e-9
                  --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03)
+# The same with --dashpot-velocity predicted (the predicted velocities follow from the restart's
+# velocities and forces; particles are added during the run).
+add_test(NAME restart.PouringOntoPlatePredictedDashpotsKilledAndResumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlatePredicted --width 0.3e-3 --powder-volume 0.02e-9
+                 --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03
+                 --dashpot-velocity predicted)
 # The same with Hertz-Mindlin, constant-torque rolling and the simplified JKR (the history of every
 # slot model through rebuilds, reorders and restarts).
 set(DPM_POURING_HERTZ --normal hertz --youngs-modulus 1.4e6 --poisson-ratio 0.34 --restitution 0.4

@@ -77,7 +77,7 @@ TEST(SlidingFriction, SaturatesAtCoulombLimitOfRepulsiveForce) {
   const PairParameters p = pairWith(0.3, 0, 0);
   const double dt = 1e-7, v = 1e-3, fn = 2.2 * 1e-7;
   ContactGeometry g = touching(Vec3::UnitZ(), 1e-7, 0.0, 1e-5);
-  g.contactVelocity = Vec3(v, 0, 5e-4);  // the normal part must be ignored
+  test::setSlip(g, Vec3(v, 0, 5e-4));  // the normal part must be ignored
   Vec3 spring = Vec3::Zero();
   ContactResponse first;
   respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, first);
@@ -114,7 +114,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   p.slidingDamping = 0.0;
   const double dt = 1e-7, v = 2e-3, fn = 2.2 * 1e-7, yield = 0.5 * fn;
   ContactGeometry g = touching(Vec3(0, 1, 1), 1e-7, 0.0, 1e-5);
-  g.contactVelocity = Vec3(v, 0, 0);
+  test::setSlip(g, Vec3(v, 0, 0));
   Vec3 spring = Vec3::Zero();
   ContactResponse r;
   for (int k = 0; k < 5000; ++k) {
@@ -128,7 +128,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   EXPECT_NEAR(-r.nonConservativeForce.dot(g.contactVelocity) * dt, yield * v * dt, 1e-12 * yield * v * dt);
   EXPECT_NEAR(p.slidingStiffness * spring.norm(), yield, 1e-12 * yield);
   // stopping: the spring alone holds exactly the yield force, and nothing is dissipated
-  g.contactVelocity.setZero();
+  test::setSlip(g, Vec3::Zero());
   r = ContactResponse();
   respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   const Vec3 ft = r.force - r.force.dot(g.normal) * g.normal;
@@ -136,7 +136,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   EXPECT_NEAR(ft.normalized().dot(Vec3(-1, 0, 0)), 1.0, 1e-12);
   EXPECT_NEAR(r.dissipated, 0.0, 1e-10 * yield * v * dt);
   // reversing: elastic unloading, the force drops by k_s v dt
-  g.contactVelocity = Vec3(-v, 0, 0);
+  test::setSlip(g, Vec3(-v, 0, 0));
   r = ContactResponse();
   respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   EXPECT_NEAR((r.force - r.force.dot(g.normal) * g.normal).norm(), yield - p.slidingStiffness * v * dt,
@@ -148,7 +148,7 @@ TEST(RollingFriction, TorqueOpposesRelativeSpinAndSaturatesAtEffectiveDiameterAr
   const double reff = 1e-5, dt = 1e-7, fn = 2.2 * 1e-7;
   const Vec3 n = Vec3(1, 2, 3).normalized();
   ContactGeometry g = touching(n, 1e-7, 0.0, reff);
-  g.relativeSpin = Vec3(30, -10, 20) + 500.0 * n;  // the twist about n must give no rolling torque
+  test::setSpin(g, Vec3(30, -10, 20) + 500.0 * n);  // the twist about n must give no rolling torque
   const Vec3 rollingSpin = g.relativeSpin - g.relativeSpin.dot(n) * n;
   Vec3 spring = Vec3::Zero();
   ContactResponse r;
@@ -215,8 +215,8 @@ TEST(ReversibleAdhesion, FrictionYieldUsesRepulsivePartAndRangeReleasesSprings) 
   const double reff = 1e-5, dt = 1e-7, fmax = RA::maximumForce(p, reff), range = RA::range(p, reff);
   using Law = ContactLaw<LV, SF, RF, RA>;
   ContactGeometry g = touching(Vec3::UnitZ(), 1e-8, 1e-3, reff);
-  g.contactVelocity = Vec3(0, 0.01, 0);
-  g.relativeSpin = Vec3(100, 0, 0);
+  test::setSlip(g, Vec3(0, 0.01, 0));
+  test::setSpin(g, Vec3(100, 0, 0));
   Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
   ContactResponse r;
   for (int k = 0; k < 20000; ++k) {
@@ -303,6 +303,33 @@ TEST(SpeciesParameters, StableTimeStepMatchesIteratedKickDriftKick) {
     EXPECT_NEAR(limit, 2.0 * (std::sqrt(g * g + w0 * w0) - g) / (w0 * w0), 1e-15 * limit);
     EXPECT_LT(kickDriftKickAmplitude(w0, g, 0.99 * limit, 4000), 20.0) << "g/w0 = " << ratio;
     EXPECT_GT(kickDriftKickAmplitude(w0, g, 1.01 * limit, 4000), 1e6) << "g/w0 = " << ratio;
+  }
+}
+
+// The same with --dashpot-velocity predicted: the force sees u' + dt/2 a, a the last step's force
+// per mass (kick-drift-kick written out: u_h = u + dt/2 a, x += dt u_h, a = -w0^2 x - 2 g (u_h +
+// dt/2 a), u = u_h + dt/2 a).
+double predictedKickDriftKickAmplitude(double w0, double g, double dt, int steps) {
+  double x = 1.0, u = 0.0, a = -w0 * w0 * x, largest = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double half = u + 0.5 * dt * a;
+    x += dt * half;
+    a = -w0 * w0 * x - 2.0 * g * (half + 0.5 * dt * a);
+    u = half + 0.5 * dt * a;
+    if (k >= steps / 2) largest = std::max(largest, std::hypot(x, u / w0));
+  }
+  return largest;
+}
+
+TEST(SpeciesParameters, PredictedDashpotsStableTimeStepMatchesTheIteratedScheme) {
+  const double k = 2.2, m = 1.5e-10, w0 = std::sqrt(k / m);
+  for (double ratio : {0.0, 0.05, 0.2, 0.5, 1.0, 3.0}) {
+    const double g = ratio * w0;
+    const double limit = oscillator(k, 2.0 * m * g, m, DashpotVelocity::predicted).stableTimeStep;
+    EXPECT_NEAR(limit, 2.0 * (std::sqrt(4.0 * g * g + w0 * w0) - 2.0 * g) / (w0 * w0), 1e-15 * limit);
+    EXPECT_LE(limit, oscillator(k, 2.0 * m * g, m).stableTimeStep);
+    EXPECT_LT(predictedKickDriftKickAmplitude(w0, g, 0.99 * limit, 4000), 20.0) << "g/w0 = " << ratio;
+    EXPECT_GT(predictedKickDriftKickAmplitude(w0, g, 1.01 * limit, 4000), 1e6) << "g/w0 = " << ratio;
   }
 }
 

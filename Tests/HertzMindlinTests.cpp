@@ -140,7 +140,7 @@ TEST(MindlinSliding, StiffnessIsEightGStarSqrtRDeltaBelowTheCap) {
   ASSERT_NEAR(p.effectiveShearModulus, kGStar, 1e-6 * kGStar);
   const double reff = 0.1, d = 2e-5, dt = 1e-6, v = 1e-4;
   ContactGeometry g = contact(Vec3::UnitZ(), d, 0.0, reff, 11.3);
-  g.contactVelocity = Vec3(v, 0.0, 3.0);  // the normal part must be ignored
+  test::setSlip(g, Vec3(v, 0.0, 3.0));  // the normal part must be ignored
   MindlinSliding::History h;
   ContactResponse r;
   const Vec3 f = mindlinStep(p, g, hertzForce(p, d, reff), dt, h, r);
@@ -159,7 +159,7 @@ TEST(MindlinSliding, CoulombCapAtMuFnAndSpringAloneAtTheLimit) {
   const double fn = hertzForce(p, d, reff), st = 8.0 * kGStar * std::sqrt(reff * d);
   ContactGeometry g = contact(Vec3(0, 1, 1), d, 0.0, reff, mass);
   const Vec3 t = Vec3(1, 0, 0);
-  g.contactVelocity = 0.7 * t;  // eta_t v = 1.2e4 N, far above the limit mu f_n = 1.2 kN
+  test::setSlip(g, 0.7 * t);  // eta_t v = 1.2e4 N, far above the limit mu f_n = 1.2 kN
   MindlinSliding::History h;
   for (int k = 0; k < 3; ++k) {
     ContactResponse r;
@@ -170,7 +170,7 @@ TEST(MindlinSliding, CoulombCapAtMuFnAndSpringAloneAtTheLimit) {
   }
   // a slip that slows but goes on stays at the cap against it (Luding's rule, which keeps the dashpot
   // in the spring, leaves the spring pointing against the slip: here it would push with the slip)
-  g.contactVelocity = 0.35 * t;
+  test::setSlip(g, 0.35 * t);
   ContactResponse r;
   const Vec3 slowed = mindlinStep(p, g, fn, dt, h, r);
   EXPECT_NEAR(slowed.norm(), 0.4 * fn, 1e-12 * fn);
@@ -213,7 +213,7 @@ TEST(RollingConstantTorque, TorqueIsMuRFnRStarAgainstTheRollingSpin) {
   const Vec3 n = Vec3(1, 2, 3).normalized();
   ContactGeometry g = contact(n, d, 0.0, reff, 1.0);
   const Vec3 rolling = Vec3(3, -1, 2) - n * n.dot(Vec3(3, -1, 2));
-  g.relativeSpin = rolling + 40.0 * n;  // plus a twist about n, which must not count
+  test::setSpin(g, rolling + 40.0 * n);  // plus a twist about n, which must not count
   ContactLaw<Hertz, NoSliding, RollingConstantTorque>::History h;
   ContactResponse r;
   ContactLaw<Hertz, NoSliding, RollingConstantTorque>::respond(p, g, 1e-7, h, r);
@@ -224,7 +224,7 @@ TEST(RollingConstantTorque, TorqueIsMuRFnRStarAgainstTheRollingSpin) {
   EXPECT_NEAR((r.rollingTorque - r.torqueI).norm(), 0.0, 1e-14 * m);
   EXPECT_NEAR((r.force - fn * n).norm(), 0.0, 1e-12 * fn);  // a torque only
   // pure twist: no torque
-  g.relativeSpin = 40.0 * n;
+  test::setSpin(g, 40.0 * n);
   ContactResponse twist;
   ContactLaw<Hertz, NoSliding, RollingConstantTorque>::respond(p, g, 1e-7, h, twist);
   EXPECT_NEAR(twist.torqueI.norm(), 0.0, 1e-12 * m);

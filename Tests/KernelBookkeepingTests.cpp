@@ -34,7 +34,7 @@ struct EnergyTrace {
 // and a ceiling at 0.15 mm, under gravity, launched at about 0.1 m/s; the balance
 // B = mechanical + dissipated - wall work is sampled every 100 steps over `steps` steps.
 EnergyTrace bouncingSpheres(const SpeciesParameters& sp, const Vec3& floorVelocity, int steps, double ratio,
-                            const std::string& name) {
+                            const std::string& name, const std::string& dashpots = "half-step") {
   const double L = 150e-6;
   const double radii[6] = {12e-6, 25e-6, 15e-6, 22e-6, 18e-6, 20e-6};
   const Vec3 velocities[6] = {{0.08, 0.03, -0.05}, {-0.06, 0.07, 0.02}, {0.02, -0.09, 0.04},
@@ -74,7 +74,7 @@ EnergyTrace bouncingSpheres(const SpeciesParameters& sp, const Vec3& floorVeloci
     if (e.elastic == 0.0) trace.largestFreeDeviation = std::max(trace.largestFreeDeviation, std::abs(b.back() - b[0]));
   };
   s.proceed = [&](Scene& sc) { return sc.steps() < std::uint64_t(steps); };
-  s.run(name, 1.0, {"--time-step-ratio", test::number(ratio)});
+  s.run(name, 1.0, {"--time-step-ratio", test::number(ratio), "--dashpot-velocity", dashpots});
   const EnergyBudget end = s.energy();
   trace.dissipated = end.dissipated;
   trace.wallWork = end.wallWork;
@@ -162,6 +162,26 @@ TEST(KernelEnergy, BudgetClosesWithDampingFrictionAdhesionAndMovingFloor) {
   EXPECT_GT(coarse.wallWork, 0.0);
   // the work of the non-conservative forces is booked at the kicks, so the residual is the
   // integration error of the conservative forces: small, and second order in the time step
+  EXPECT_LT(coarseError, 3e-4);
+  EXPECT_LT(fineError, coarseError / 10.0);
+}
+
+TEST(KernelEnergy, BudgetClosesWithPredictedDashpots) {
+  // The scene above with --dashpot-velocity predicted: the dashpots and friction see another
+  // velocity, but their work is still booked at the kicks that apply them, so the budget closes
+  // as well as with the default (the same tolerances; measured 8.9e-5 at t_c/50 and 4.1e-6 at
+  // t_c/200, against 9.2e-5 and 2.0e-6 with the default).
+  const SpeciesParameters sp = makeSpecies(1e-5, 0.5, 0.5 * mass(12e-6), 0.5, 0.05, 5e-5);
+  const EnergyTrace coarse = bouncingSpheres(sp, Vec3(0.01, 0, 0), 60000, 0.02, "energy_budget_predicted", "predicted");
+  const EnergyTrace fine =
+      bouncingSpheres(sp, Vec3(0.01, 0, 0), 240000, 0.005, "energy_budget_predicted_fine", "predicted");
+  const double coarseError = coarse.largestDeviation / (coarse.dissipated + std::abs(coarse.wallWork));
+  const double fineError = fine.largestDeviation / (fine.dissipated + std::abs(fine.wallWork));
+  std::cout << "predicted dashpots: dissipated / E0 = " << coarse.dissipated / coarse.reference
+            << "; largest |B - B0| / (dissipated + wall work) = " << coarseError << " (t_c/50), " << fineError
+            << " (t_c/200)\n";
+  EXPECT_GT(coarse.dissipated, 0.3 * coarse.reference);
+  EXPECT_GT(coarse.wallWork, 0.0);
   EXPECT_LT(coarseError, 3e-4);
   EXPECT_LT(fineError, coarseError / 10.0);
 }

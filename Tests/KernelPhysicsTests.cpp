@@ -23,14 +23,17 @@ struct Collision {
 
 // Restitution of a head-on collision at speed v through the Kernel's scheme written out for the
 // overlap d of a pair of effective mass m: kick-drift-kick, the force -(k d + eta u) evaluated
-// after the drift with the half-step rate u, and acting while d > 0.
-double kickDriftKickRestitution(double k, double eta, double m, double v, double dt, double gap) {
+// after the drift with the half-step rate u (--dashpot-velocity predicted: u + dt/2 f_old/m), and
+// acting while d > 0.
+double kickDriftKickRestitution(double k, double eta, double m, double v, double dt, double gap,
+                                bool predicted = false) {
   double d = -gap, u = v, f = 0.0;
   bool touched = false;
   for (int n = 0; n < 1000000; ++n) {
     u += 0.5 * dt * f / m;
     d += dt * u;
-    f = d > 0.0 ? -(k * d + eta * u) : 0.0;
+    const double seen = predicted ? u + 0.5 * dt * f / m : u;
+    f = d > 0.0 ? -(k * d + eta * seen) : 0.0;
     u += 0.5 * dt * f / m;
     if (d > 0.0) touched = true;
     else if (touched) break;
@@ -41,7 +44,8 @@ double kickDriftKickRestitution(double k, double eta, double m, double v, double
 // Head-on collision at 0.1 m/s of a sphere of radius 20 um with a sphere of 14 um at rest (or with
 // the wall z = 0), no gravity; the species gives the pair collision time tc and restitution e, and
 // the time step is `ratio` tc. `phase` (0..1) sets where in a step the contact begins.
-Collision collide(bool wall, double e, double ratio, double phase, const std::string& name) {
+Collision collide(bool wall, double e, double ratio, double phase, const std::string& name,
+                  const std::string& dashpots = "half-step") {
   const double r1 = 20e-6, r2 = 14e-6, speed = 0.1, tc = 2e-5;
   const double mEff = wall ? mass(r1) : mass(r1) * mass(r2) / (mass(r1) + mass(r2));
   const double dt = ratio * tc, gap = (10.0 + phase) * speed * dt;  // the gap closes in 10 + phase steps
@@ -69,23 +73,65 @@ Collision collide(bool wall, double e, double ratio, double phase, const std::st
   };
   s.after = [&](Scene& sc) { watch.observe(sc.time(), overlap(sc)); };
   s.proceed = [&](Scene&) { return !watch.over(); };  // no force acts once the overlap is <= 0
-  s.run(name, 10 * tc, {"--time-step", test::number(dt)});
+  s.run(name, 10 * tc, {"--time-step", test::number(dt), "--dashpot-velocity", dashpots});
   return {relative(s) / speed / e, watch.duration() / tc,
-          kickDriftKickRestitution(sp.normalStiffness, sp.normalDamping, mEff, speed, dt, gap)};
+          kickDriftKickRestitution(sp.normalStiffness, sp.normalDamping, mEff, speed, dt, gap,
+                                   dashpots == "predicted")};
 }
 
 TEST(KernelPhysics, CollisionFollowsTheKickDriftKickSchemeExactly) {
   // The Kernel reproduces its documented scheme (written out in 1D above) to rounding, for a pair
-  // and for the wall, including the contact's start and end inside a step: tolerance 1e-9.
-  double worst = 0.0;
+  // and for the wall, including the contact's start and end inside a step, with either dashpot
+  // velocity: tolerance 1e-9.
+  for (const std::string dashpots : {"half-step", "predicted"}) {
+    double worst = 0.0;
+    for (bool wall : {false, true})
+      for (double e : {0.2, 0.5, 0.9})
+        for (double phase : {0.1, 0.8}) {
+          const Collision c = collide(wall, e, 0.02, phase, "scheme", dashpots);
+          worst = std::max(worst, std::abs(c.restitution * e / c.mapRestitution - 1.0));
+          EXPECT_NEAR(c.restitution * e, c.mapRestitution, 1e-9 * e)
+              << (wall ? "wall" : "pair") << " e = " << e << ", " << dashpots;
+        }
+    std::cout << "Kernel against the 1D scheme (" << dashpots << "): largest relative difference of e " << worst
+              << "\n";
+  }
+}
+
+// The mean over `phases` phases of the contact's start within a step of e_sim/e - 1.
+double meanRestitutionError(bool wall, double e, double ratio, const std::string& dashpots, int phases = 16) {
+  double sum = 0.0;
+  for (int k = 0; k < phases; ++k) sum += collide(wall, e, ratio, (k + 0.5) / phases, "order", dashpots).restitution - 1.0;
+  return sum / phases;
+}
+
+TEST(KernelPhysics, PredictedDashpotsMakeTheRestitutionSecondOrder) {
+  // The restitution error averaged over 16 phases of the contact's start within a step (a single
+  // collision keeps an error of first order from the dashpot force's jump to 0 at the end of the
+  // contact, of either sign with the phase: see the test below). From t_c/50 to t_c/200 the mean
+  // error must fall at least 9-fold with --dashpot-velocity predicted (second order: 16; measured
+  // 54 for e = 0.2, 16 for e = 0.9), while the default half-step dashpots fall about 4-fold (first
+  // order; measured 4.1 and 4.7): below 6-fold, so that the test tells the two apart. From t_c/20
+  // to t_c/50 (second order: 6.25, first: 2.5) at least 4-fold with predicted dashpots (measured
+  // 5.4 and 6.1).
   for (bool wall : {false, true})
-    for (double e : {0.2, 0.5, 0.9})
-      for (double phase : {0.1, 0.8}) {
-        const Collision c = collide(wall, e, 0.02, phase, "scheme");
-        worst = std::max(worst, std::abs(c.restitution * e / c.mapRestitution - 1.0));
-        EXPECT_NEAR(c.restitution * e, c.mapRestitution, 1e-9 * e) << (wall ? "wall" : "pair") << " e = " << e;
+    for (double e : {0.2, 0.9}) {
+      const std::string label = std::string(wall ? "wall" : "pair") + " e = " + test::number(e);
+      double predicted[3], halfStep[3];
+      const double ratios[3] = {0.05, 0.02, 0.005};
+      for (int k = 0; k < 3; ++k) {
+        predicted[k] = meanRestitutionError(wall, e, ratios[k], "predicted");
+        halfStep[k] = meanRestitutionError(wall, e, ratios[k], "half-step");
       }
-  std::cout << "Kernel against the 1D scheme: largest relative difference of e " << worst << "\n";
+      std::cout << label << ": mean relative error of e at t_c/20, /50, /200: predicted " << predicted[0] << ", "
+                << predicted[1] << ", " << predicted[2] << " (ratios " << predicted[0] / predicted[1] << ", "
+                << predicted[1] / predicted[2] << "); half-step " << halfStep[0] << ", " << halfStep[1] << ", "
+                << halfStep[2] << " (ratios " << halfStep[0] / halfStep[1] << ", " << halfStep[1] / halfStep[2]
+                << ")\n";
+      EXPECT_GT(std::abs(predicted[1] / predicted[2]), 9.0) << label;
+      EXPECT_GT(std::abs(predicted[0] / predicted[1]), 4.0) << label;
+      EXPECT_LT(std::abs(halfStep[1] / halfStep[2]), 6.0) << label;
+    }
 }
 
 TEST(KernelPhysics, RestitutionAndContactDurationMatchClosedForm) {

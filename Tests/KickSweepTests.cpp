@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <random>
+#include <string>
 
 #include "Kernel/KickSweep.h"
 #include "Kernel/VectorPath.h"
@@ -23,9 +24,18 @@ void referenceKick(ParticleStore& p, Dissipation& d, std::size_t i, double halfS
   d.normal[i] -= 0.5 * halfStep * p.dampingForce[i].dot(vSum);
   d.rolling[i] -= 0.5 * halfStep * p.rollingTorque[i].dot(wSum);
 }
+// With predicted velocities (when the store has them): v(t + dt/2) + dt/2 F/m, as the kick adds it.
 void referenceFirst(ParticleStore& p, Dissipation& d, std::size_t first, std::size_t last, double dt, const Vec3& g) {
   for (std::size_t i = first; i < last; ++i) {
     referenceKick(p, d, i, 0.5 * dt);
+    if (!p.predictedVelocity.empty()) {
+      p.predictedVelocity[i] = p.velocity[i];
+      p.predictedVelocity[i] += (0.5 * dt * p.inverseMass[i]) * p.force[i];
+    }
+    if (!p.predictedAngularVelocity.empty()) {
+      p.predictedAngularVelocity[i] = p.angularVelocity[i];
+      p.predictedAngularVelocity[i] += (0.5 * dt * p.inverseInertia[i]) * p.torque[i];
+    }
     p.position[i] += dt * p.velocity[i];
     p.force[i] = p.mass[i] * g;
     p.nonConservativeForce[i].setZero();
@@ -90,17 +100,24 @@ void expectSameBits(const State& a, const State& b, const char* what) {
   EXPECT_TRUE(sameBits(a.d.total, b.d.total)) << what;
   EXPECT_TRUE(sameBits(a.d.normal, b.d.normal)) << what;
   EXPECT_TRUE(sameBits(a.d.rolling, b.d.rolling)) << what;
+  EXPECT_TRUE(sameBits(a.p.predictedVelocity, b.p.predictedVelocity)) << what;
+  EXPECT_TRUE(sameBits(a.p.predictedAngularVelocity, b.p.predictedAngularVelocity)) << what;
 }
 
 // Runs both sweeps on `path` over ranges of every alignment and length (the vector path's
-// remainders included) and compares with the reference code, bit for bit.
-void checkPath(VectorPath path) {
+// remainders included) and compares with the reference code, bit for bit. predict: 0 without
+// predicted velocities, 1 with predicted velocities, 2 with predicted velocities and spins (their
+// arrays start with other values, which the first sweep must overwrite in its range).
+void checkPath(VectorPath path, int predict = 0) {
   const VectorPath before = vectorPath();
   setVectorPath(path);
   const double dt = 2.4e-7;
   const Vec3 g(0.3, -1.7, -9.80665);
   for (unsigned seed = 1; seed <= 3; ++seed) {
-    const State start(259, seed), startAgain(259, seed + 10);
+    State start(259, seed);
+    const State startAgain(259, seed + 10);
+    if (predict > 0) start.p.predictedVelocity.assign(259, Vec3(1.0, -2.0, 3.0));
+    if (predict > 1) start.p.predictedAngularVelocity.assign(259, Vec3(-4.0, 5.0, 6.0));
     for (std::size_t first : {0, 1, 2, 3, 5})
       for (std::size_t last : {std::size_t(first), first + 1, first + 3, first + 4, first + 7, std::size_t(259)})
         for (bool torques : {false, true}) {
@@ -116,7 +133,8 @@ void checkPath(VectorPath path) {
           expectSameBits(again, referenceAgain, "second half");
           if (::testing::Test::HasFailure()) {
             setVectorPath(before);
-            FAIL() << "first slot " << first << ", last " << last << ", seed " << seed << ", torques " << torques;
+            FAIL() << "first slot " << first << ", last " << last << ", seed " << seed << ", torques " << torques
+                   << ", predict " << predict;
           }
         }
   }
@@ -129,6 +147,13 @@ TEST(KickSweep, VectorPathGivesTheBitsOfThePerParticleCode) {
   if (!vectorPathAvailable(VectorPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
   EXPECT_EQ(vectorPath(), std::getenv("DPM_VECTOR") ? vectorPath() : VectorPath::avx2);  // chosen by default
   checkPath(VectorPath::avx2);
+}
+
+TEST(KickSweep, PredictedVelocitiesOnBothPathsAreTheBitsOfThePerParticleCode) {
+  for (int predict : {1, 2}) {
+    checkPath(VectorPath::scalar, predict);
+    if (vectorPathAvailable(VectorPath::avx2)) checkPath(VectorPath::avx2, predict);
+  }
 }
 
 TEST(KickSweep, RefusesAPathTheCpuDoesNotHave) {
@@ -145,7 +170,7 @@ struct RunResult {
   EnergyBudget e;
   std::size_t crossingPairs;
 };
-RunResult runOn(VectorPath path) {
+RunResult runOn(VectorPath path, const std::string& dashpots = "half-step") {
   const VectorPath before = vectorPath();
   setVectorPath(path);
   test::Scene scene;
@@ -162,7 +187,8 @@ RunResult runOn(VectorPath path) {
                             Vec3(0.3 * jitter(rng), 0.3 * jitter(rng), 0.3 * jitter(rng) - 0.2), radius(rng), sp.density, 0,
                             Vec3(1e3 * jitter(rng), 1e3 * jitter(rng), 1e3 * jitter(rng)));
   };
-  scene.run(path == VectorPath::scalar ? "kick-scalar" : "kick-vector", 3e-4, {"--time-step", "2e-8"});
+  scene.run(path == VectorPath::scalar ? "kick-scalar" : "kick-vector", 3e-4,
+            {"--time-step", "2e-8", "--dashpot-velocity", dashpots});
   setVectorPath(before);
   return {scene.particles().position, scene.particles().velocity, scene.particles().angularVelocity, scene.energy(),
           scene.neighbourList().crossingPairs()};
@@ -170,16 +196,22 @@ RunResult runOn(VectorPath path) {
 
 TEST(KickSweep, ScalarAndVectorRunsAreBitIdentical) {
   if (!vectorPathAvailable(VectorPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
-  const RunResult scalar = runOn(VectorPath::scalar), vector = runOn(VectorPath::avx2);
-  ASSERT_EQ(scalar.x.size(), 1080u);
-  EXPECT_GT(scalar.crossingPairs, 0u);
-  EXPECT_TRUE(sameBits(scalar.x, vector.x));
-  EXPECT_TRUE(sameBits(scalar.v, vector.v));
-  EXPECT_TRUE(sameBits(scalar.w, vector.w));
-  EXPECT_EQ(std::memcmp(&scalar.e, &vector.e, sizeof(EnergyBudget)), 0);
-  EXPECT_GT(scalar.e.dissipatedNormal, 0.0);
-  EXPECT_GT(scalar.e.dissipatedRolling, 0.0);
-  EXPECT_GT(scalar.e.dissipated - scalar.e.dissipatedNormal - scalar.e.dissipatedRolling, 0.0);
+  std::vector<std::vector<Vec3>> velocities;
+  for (const std::string dashpots : {"half-step", "predicted"}) {
+    const RunResult scalar = runOn(VectorPath::scalar, dashpots), vector = runOn(VectorPath::avx2, dashpots);
+    velocities.push_back(vector.v);
+    ASSERT_EQ(scalar.x.size(), 1080u);
+    EXPECT_GT(scalar.crossingPairs, 0u);
+    EXPECT_TRUE(sameBits(scalar.x, vector.x)) << dashpots;
+    EXPECT_TRUE(sameBits(scalar.v, vector.v)) << dashpots;
+    EXPECT_TRUE(sameBits(scalar.w, vector.w)) << dashpots;
+    EXPECT_EQ(std::memcmp(&scalar.e, &vector.e, sizeof(EnergyBudget)), 0) << dashpots;
+    EXPECT_GT(scalar.e.dissipatedNormal, 0.0);
+    EXPECT_GT(scalar.e.dissipatedRolling, 0.0);
+    EXPECT_GT(scalar.e.dissipated - scalar.e.dissipatedNormal - scalar.e.dissipatedRolling, 0.0);
+  }
+  // the two dashpot velocities give two different runs
+  EXPECT_FALSE(sameBits(velocities[0], velocities[1]));
 }
 
 }  // namespace

@@ -55,13 +55,18 @@ struct Packing {
       p.force[i] = Vec3(s(rng), s(rng), s(rng)) * 1e-9;
       p.torque[i] = Vec3(s(rng), s(rng), s(rng)) * 1e-14;
     }
+    // predicted velocities (--dashpot-velocity predicted) near the half-step ones, as a step gives them
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.predictedVelocity.push_back(p.velocity[i] + 0.05 * Vec3(s(rng), s(rng), s(rng)));
+      p.predictedAngularVelocity.push_back(p.angularVelocity[i] + 3e2 * Vec3(s(rng), s(rng), s(rng)));
+    }
     d.resize(p.size());
     nl.setSkin(4e-6);
     nl.build(p, box, 1e-6);
   }
 };
 
-template <class Law>
+template <class Law, DashpotVelocity Dashpots = DashpotVelocity::halfStep>
 PairPassState<Law> runPass(const Packing& k, VectorPath path, int threads, unsigned seed) {
   PairPassState<Law> s;
   s.p = k.p;
@@ -83,7 +88,7 @@ PairPassState<Law> runPass(const Packing& k, VectorPath path, int threads, unsig
   const VectorPath before = vectorPath();
   setVectorPath(path);
   ThreadPool pool(threads);
-  addPairForces<Law>(s.p, k.nl, s.history, k.table, k.box, 1e-8, s.d, s.tally, s.scratch, pool);
+  addPairForces<Law, Dashpots>(s.p, k.nl, s.history, k.table, k.box, 1e-8, s.d, s.tally, s.scratch, pool);
   setVectorPath(before);
   return s;
 }
@@ -136,6 +141,28 @@ TYPED_TEST(LinearPairPass, VectorPathGivesTheBitsOfTheScalarPass) {
     EXPECT_GT(scalar.tally.maxOverlapRatio, 0.0);
     if constexpr (Law::hasHistory) {  // the springs come from the seed: another seed, other springs
       EXPECT_FALSE(sameBits(scalar.history, runPass<Law>(k, VectorPath::scalar, 1, seed + 7).history));
+    }
+    if (::testing::Test::HasFailure()) FAIL() << "seed " << seed;
+  }
+}
+
+TYPED_TEST(LinearPairPass, VectorPathGivesTheBitsOfTheScalarPassWithPredictedDashpots) {
+  using Law = TypeParam;
+  constexpr DashpotVelocity predicted = DashpotVelocity::predicted;
+  if (!vectorPathAvailable(VectorPath::avx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  for (unsigned seed = 1; seed <= 2; ++seed) {
+    const Packing k(seed);
+    const auto scalar = runPass<Law, predicted>(k, VectorPath::scalar, 1, seed);
+    const auto vector = runPass<Law, predicted>(k, VectorPath::avx2, 1, seed);
+    const auto vector2 = runPass<Law, predicted>(k, VectorPath::avx2, 2, seed);
+    expectSameBits(scalar, vector);
+    expectSameBits(scalar, vector2);
+    // the dashpots do see the predicted velocities (on both paths: they agree)
+    const auto halfStep = runPass<Law>(k, VectorPath::scalar, 1, seed);
+    EXPECT_FALSE(sameBits(scalar.p.dampingForce, halfStep.p.dampingForce));
+    EXPECT_TRUE(sameBits(scalar.p.dampingForce, vector.p.dampingForce));
+    if constexpr (Law::sliding || Law::rolling) {
+      EXPECT_FALSE(sameBits(scalar.p.torque, halfStep.p.torque));
     }
     if (::testing::Test::HasFailure()) FAIL() << "seed " << seed;
   }

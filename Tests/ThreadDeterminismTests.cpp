@@ -49,13 +49,13 @@ struct Result {
   double maxOverlap;
 };
 
-Result runWith(int threads) {
+Result runWith(int threads, const std::string& dashpots = "half-step") {
   FallingBed bed;
-  const std::string out = "dpm-tests/threads" + std::to_string(threads);
+  const std::string out = "dpm-tests/threads" + std::to_string(threads) + dashpots;
   const std::string t = std::to_string(threads);
   const char* argv[] = {"FallingBed", "--out", out.c_str(), "--quiet", "--overwrite", "--time-max", "2e-3", "--threads",
-                        t.c_str()};
-  EXPECT_TRUE(bed.configure(9, argv));
+                        t.c_str(), "--dashpot-velocity", dashpots.c_str()};
+  EXPECT_TRUE(bed.configure(11, argv));
   bed.solve();
   const NeighbourList& nl = bed.neighbourList();
   return {bed.particles().position, bed.particles().velocity, bed.particles().angularVelocity, bed.energy(),
@@ -90,6 +90,15 @@ TEST(ThreadDeterminism, OneTwoAndThreeThreadsGiveIdenticalResults) {
   EXPECT_GT(one.maxOverlap, 0.0);
   expectIdentical(one, two);
   expectIdentical(one, three);
+}
+
+TEST(ThreadDeterminism, PredictedDashpotsGiveIdenticalResultsForOneAndTwoThreads) {
+  const Result one = runWith(1, "predicted"), two = runWith(2, "predicted");
+  EXPECT_GT(one.builds, 1u);
+  EXPECT_GT(one.crossingPairs, 100u);
+  EXPECT_GT(one.e.dissipated, 0.0);
+  expectIdentical(one, two);
+  EXPECT_FALSE(sameBits(one.v, runWith(1).v));  // another run than the default's
 }
 
 }  // namespace

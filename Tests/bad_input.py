@@ -65,6 +65,9 @@ def main():
     expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9", "--restitution", "0.5",
                                "--surface-energy", "1e-3"], "--surface-energy", "--normal hertz")
     expect_refusal(wall, out, ["--cohesion-energy-density", "1e4"], "--cohesion-energy-density", "--normal hertz")
+    # the dashpots' velocity (Kernel/Simulation.cpp, docs/architecture.md#the-time-step)
+    expect_refusal(blade, out, ["--dashpot-velocity", "full-step"], "--dashpot-velocity", "half-step, predicted")
+    expect_refusal(wall, out, ["--dashpot-velocity", ""], "--dashpot-velocity", "half-step, predicted")
     expect_refusal(wall, out, ["--poisson-ratio", "0.5"], "--poisson-ratio", "< 0.5")
     expect_refusal(blade, out, ["--gap", "0"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--gap", "-1e-4"], "--gap", "0 < gap")
@@ -145,6 +148,8 @@ def main():
     expect_refusal(roller, out, TINY + ["--restart", damaged], "--restart", "damaged")
     expect_refusal(roller, out, TINY + ["--mu-s", "0.3", "--restart", restart], "--restart", "--mu-s")
     expect_refusal(roller, out, TINY + ["--tool-mu-s", "0.3", "--restart", restart], "--restart", "--tool-mu-s")
+    expect_refusal(roller, out, TINY + ["--dashpot-velocity", "predicted", "--restart", restart], "--restart",
+                   "--dashpot-velocity half-step")
     # the calibration drivers: their own options, and the powder options they share with spreading
     heap = os.path.join(bin_dir, "Calibration/AngleOfRepose")
     cup = os.path.join(bin_dir, "Calibration/ApparentDensity")

@@ -26,8 +26,8 @@ void respond(benchmark::State& state) {
   g.normal = Vec3(0.6, 0.0, 0.8);
   g.overlap = 1e-7;
   g.overlapRate = 1e-3;
-  g.contactVelocity = Vec3(1e-3, 2e-4, -3e-4);
-  g.relativeSpin = Vec3(10.0, -5.0, 2.0);
+  g.contactVelocity = g.dashpotContactVelocity = Vec3(1e-3, 2e-4, -3e-4);
+  g.relativeSpin = g.dashpotSpin = Vec3(10.0, -5.0, 2.0);
   g.armI = g.armJ = 18.5e-6;
   g.effectiveRadius = 9.25e-6;
   g.effectiveMass = 0.5 * sphereMass(18.5e-6, s.density);

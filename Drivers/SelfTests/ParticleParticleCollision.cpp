@@ -23,6 +23,8 @@ class ParticleParticleCollision : public Simulation {
     o.add("density2", density2_, "kg/m^3", "density of the sphere at rest; 0: --density", Range::atLeast(0.0));
     o.add("youngs-modulus2", modulus2_, "Pa", "Young's modulus of the sphere at rest (--normal hertz); 0: "
           "--youngs-modulus", Range::atLeast(0.0));
+    o.add("gap", gap_, "-", "starting gap between the surfaces (beyond the adhesion range) over R_eff; it sets "
+          "where within a time step the contact begins", Range::above(0.0));
   }
 
   void setupInitialConditions() override {
@@ -45,10 +47,10 @@ class ParticleParticleCollision : public Simulation {
     const double range = s.usesAdhesion() ? s.adhesionForcePerRadius() * reff / s.adhesionStiffness : 0.0;
     const double a = angle_ * M_PI / 180.0;
     particles().add(Vec3::Zero(), Vec3::Zero(), r2, rho2, species2, Vec3(0, spin2_, 0));
-    particles().add(Vec3(0, 0, radius_ + r2 + range + 0.01 * reff), speed_ * Vec3(std::sin(a), 0, -std::cos(a)),
+    particles().add(Vec3(0, 0, radius_ + r2 + range + gap_ * reff), speed_ * Vec3(std::sin(a), 0, -std::cos(a)),
                     radius_, s.density, 0, Vec3(0, spin_, 0));
     // large spheres take longer than the default --time-max to cross their starting gap
-    const double approach = (range + 0.01 * reff) / (speed_ * std::cos(a));
+    const double approach = (range + gap_ * reff) / (speed_ * std::cos(a));
     if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
     recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
   }
@@ -66,7 +68,7 @@ class ParticleParticleCollision : public Simulation {
  private:
   SpeciesOptions species_;
   double radius_ = 18.5e-6, radius2_ = 0.0, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, spin2_ = 0.0;
-  double density2_ = 0.0, modulus2_ = 0.0;
+  double density2_ = 0.0, modulus2_ = 0.0, gap_ = 0.01;
   std::unique_ptr<CollisionRecorder> recorder_;
 };
 

@@ -26,6 +26,8 @@ class ParticleWallImpact : public Simulation {
           Range::atLeast(0.0));
     o.add("wall-poisson-ratio", wallPoisson_, "-", "Poisson's ratio of the wall (--normal hertz); -1: the "
           "particle's", {-1.0, 0.5, false, true});
+    o.add("gap", gap_, "-", "starting gap between the surface and the wall (beyond the adhesion range) over the "
+          "radius; it sets where within a time step the contact begins", Range::above(0.0));
   }
 
   void setupInitialConditions() override {
@@ -44,10 +46,10 @@ class ParticleWallImpact : public Simulation {
     addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero()).species = wallSpecies;
     const double range = s.usesAdhesion() ? s.adhesionForcePerRadius() * radius_ / s.adhesionStiffness : 0.0;
     const double a = angle_ * M_PI / 180.0;
-    particles().add(Vec3(0, 0, radius_ + range + 0.01 * radius_), speed_ * Vec3(std::sin(a), 0, -std::cos(a)), radius_,
+    particles().add(Vec3(0, 0, radius_ + range + gap_ * radius_), speed_ * Vec3(std::sin(a), 0, -std::cos(a)), radius_,
                     s.density, 0, Vec3(0, spin_, 0));
     // a large sphere takes longer than the default --time-max to cross its starting gap
-    const double approach = (range + 0.01 * radius_) / (speed_ * std::cos(a));
+    const double approach = (range + gap_ * radius_) / (speed_ * std::cos(a));
     if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
     recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
   }
@@ -63,7 +65,7 @@ class ParticleWallImpact : public Simulation {
  private:
   SpeciesOptions species_;
   double radius_ = 18.5e-6, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, gravity_ = 0.0;
-  double wallModulus_ = 0.0, wallPoisson_ = -1.0;
+  double wallModulus_ = 0.0, wallPoisson_ = -1.0, gap_ = 0.01;
   std::unique_ptr<CollisionRecorder> recorder_;
 };
 
