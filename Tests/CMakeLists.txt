@@ -166,6 +166,8 @@ endforeach()
 add_test(NAME badinput.RefusedWithMessages
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py ${PROJECT_BINARY_DIR}/Drivers
                  ${CMAKE_CURRENT_BINARY_DIR}/badinput)
+# Drivers/Benchmarks/RestitutionAccuracy.py on a short sweep (the restitution with either dashpot velocity).
+add_test(NAME benchmark.RestitutionAccuracyQuick COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restitution_accuracy_test.py ${PROJECT_SOURCE_DIR}/Drivers/Benchmarks/RestitutionAccuracy.py ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/benchmark/restitution_accuracy)
 add_test(NAME benchmark.AccuracyCostTiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_cost_test.py ${PROJECT_SOURCE_DIR}/Drivers/Benchmarks/AccuracyCost.py $<TARGET_FILE:BladeSpreading> ${CMAKE_CURRENT_BINARY_DIR}/benchmark/accuracy_cost)
 
 # The dissipated energy split by cause (normal dashpot, sliding, rolling) against closed forms.

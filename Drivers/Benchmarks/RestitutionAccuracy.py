@@ -12,8 +12,9 @@ A collision's error depends on where within a step the contact begins (the "phas
 force jumps to 0 when the overlap returns to 0, and the last step applies it for a whole step or
 not at all. Each setting is therefore run at the drivers' default start (gap 0.01 R_eff) and at
 --phases starts spread over one step (the gap closes in 5 + (k + 1/2)/phases steps); the table
-gives the default start's error and, over the phases, the mean error (the bias that the many
-collisions of a granular flow see), the median (a typical collision) and the range. "order" is the ratio of the mean errors of two
+gives both geometries' restitution at the default start and, over their starts (the two are the
+same collision in 1D but for the start), the mean error (the bias that the many collisions of a
+granular flow see), the median (a typical collision) and the range. "order" is the ratio of the mean errors of two
 successive time steps: for second order 6.25 from t_c/20 to t_c/50 and 16 from t_c/50 to t_c/200,
 for first order 2.5 and 4.
 
@@ -43,7 +44,11 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 COLLISION_TIME = 1e-5
 RADIUS, SPEED = 18.5e-6, 0.1  # the drivers' defaults
 APPROACH_STEPS = 5
-GEOMETRIES = {"pair": ("SelfTests/ParticleParticleCollision", 0.5 * RADIUS), "wall": ("SelfTests/ParticleWallImpact", RADIUS)}
+# driver, R_eff, and the driver's options of the geometry: the wall impact's species is made for m_eff = m,
+# so a pair of its particles (which the scene does not have) is stiffer and, at strong damping with
+# predicted dashpots, unstable at t_c/20; --force skips the Kernel's check of that pair
+GEOMETRIES = {"pair": ("SelfTests/ParticleParticleCollision", 0.5 * RADIUS, []),
+              "wall": ("SelfTests/ParticleWallImpact", RADIUS, ["--force"])}
 SCHEMES = ["half-step", "predicted"]
 
 
@@ -90,7 +95,7 @@ def parse_command_line(argv):
     parser.add_argument("--quiet", action="store_true", help="no progress lines")
     args = parser.parse_args(argv)
     args.drivers = {}
-    for geometry, (path, _) in GEOMETRIES.items():
+    for geometry, (path, _, _) in GEOMETRIES.items():
         binary = os.path.abspath(os.path.join(args.build, "Drivers", path))
         if not (os.path.isfile(binary) and os.access(binary, os.X_OK)):
             parser.error(f"argument --build: {binary} is not an executable file (build the drivers: cmake --build build)")
@@ -125,6 +130,33 @@ def restitution(driver, run_dir, options):
     return value
 
 
+def pooled_rows(rows):
+    """One row per (e, dashpot velocity, step): both geometries' default starts, and the statistics
+    of their errors over the starts pooled (the two are the same collision in 1D, but for the start);
+    the order is the mean error of the next coarser step over this one's."""
+    table = []
+    for r in rows:
+        key = (r["restitution"], r["dashpot_velocity"], r["ratio"])
+        if any((t["restitution"], t["dashpot_velocity"], t["ratio"]) == key for t in table):
+            continue
+        same = [q for q in rows if (q["restitution"], q["dashpot_velocity"], q["ratio"]) == key]
+        errors = [x for q in same for x in q["errors"]]
+        t = {"restitution": key[0], "dashpot_velocity": key[1], "ratio": key[2], "starts": len(errors),
+             "error_mean": statistics.fmean(errors), "error_median": statistics.median(errors),
+             "error_min": min(errors), "error_max": max(errors)}
+        for q in same:
+            t[q["geometry"] + "_default_start"] = q["restitution_default_start"]
+        table.append(t)
+    table.sort(key=lambda t: (t["restitution"], SCHEMES.index(t["dashpot_velocity"]), -t["ratio"]))
+    for t in table:
+        coarser = [q for q in table if (q["restitution"], q["dashpot_velocity"]) == (t["restitution"], t["dashpot_velocity"])
+                   and q["ratio"] > t["ratio"]]
+        if coarser and t["error_mean"] != 0:
+            q = min(coarser, key=lambda q: q["ratio"])
+            t["order_ratio"], t["order_from"] = q["error_mean"] / t["error_mean"], q["ratio"]
+    return table
+
+
 def fmt(value, spec):
     return "-" if value is None or (isinstance(value, float) and not math.isfinite(value)) else format(value, spec)
 
@@ -151,14 +183,14 @@ def main(argv):
     started = time.time()
     rows = []
     try:
-        for geometry, (_, reff) in GEOMETRIES.items():
+        for geometry, (_, reff, extra) in GEOMETRIES.items():
             driver = args.drivers[geometry]
             for e in args.restitutions:
                 for scheme in SCHEMES:
                     for ratio in args.ratios:
                         dt = ratio * COLLISION_TIME
                         base = ["--collision-time", repr(COLLISION_TIME), "--restitution", repr(e), "--time-step",
-                                repr(dt), "--dashpot-velocity", scheme, "--snapshot-interval", "0"]
+                                repr(dt), "--dashpot-velocity", scheme, "--snapshot-interval", "0", *extra]
                         run_dir = os.path.join(runs, f"{geometry}_e{e:g}_{scheme}_{ratio:g}")
                         default = restitution(driver, run_dir, base)
                         errors = []
@@ -184,25 +216,18 @@ def main(argv):
     finally:
         if not args.keep_runs:
             shutil.rmtree(runs, ignore_errors=True)
-    # the order: mean error of the coarser step over that of this one
-    for r in rows:
-        coarser = [q for q in rows if (q["geometry"], q["restitution"], q["dashpot_velocity"]) ==
-                   (r["geometry"], r["restitution"], r["dashpot_velocity"]) and q["ratio"] > r["ratio"]]
-        if coarser:
-            q = min(coarser, key=lambda q: q["ratio"])
-            r["order_ratio"] = q["error_mean"] / r["error_mean"] if r["error_mean"] != 0 else None
-            r["order_from"] = q["ratio"]
-    header = ["geometry", "e", "dashpots", "dt", "e, default start", "its error", f"mean error ({args.phases} starts)",
-              "median", "range of the error", "order (mean error of the coarser step / this)"]
+    table = pooled_rows(rows)
+    header = ["e", "dashpots", "dt", "pair: e, default start", "wall: e, default start",
+              f"mean error ({2 * args.phases} starts)", "median", "range of the error",
+              "order (mean error of the coarser step / this)"]
     body = []
-    for r in rows:
-        order = (f"{r['order_ratio']:.1f} (t_c/{1 / r['order_from']:g} to here)" if r.get("order_ratio") else "")
-        body.append([r["geometry"], f"{r['restitution']:g}", r["dashpot_velocity"], f"t_c/{1 / r['ratio']:g}",
-                     f"{r['restitution_default_start']:.5f}", fmt(r["error_default_start"], "+.2e"),
-                     fmt(r["error_mean"], "+.2e"), fmt(r["error_median"], "+.2e"),
-                     f"{r['error_min']:+.2e} to {r['error_max']:+.2e}", order])
+    for t in table:
+        order = f"{t['order_ratio']:.1f} (t_c/{1 / t['order_from']:g} to here)" if t.get("order_ratio") else ""
+        body.append([f"{t['restitution']:g}", t["dashpot_velocity"], f"t_c/{1 / t['ratio']:g}",
+                     f"{t['pair_default_start']:.5f}", f"{t['wall_default_start']:.5f}", fmt(t["error_mean"], "+.2e"),
+                     fmt(t["error_median"], "+.2e"), f"{t['error_min']:+.2e} to {t['error_max']:+.2e}", order])
     report = {"driver": NAME, "collision_time": COLLISION_TIME, "radius": RADIUS, "speed": SPEED,
-              "phases": args.phases, "rows": rows,
+              "phases": args.phases, "rows": rows, "table": table,
               "command": [os.path.relpath(os.path.abspath(__file__))] + argv,
               "drivers_sha256": {g: sha256_of(d) for g, d in args.drivers.items()},
               "wall_seconds": time.time() - started}
