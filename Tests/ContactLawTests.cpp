@@ -143,6 +143,38 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
               1e-12 * yield);
 }
 
+TEST(SlidingAndRollingFriction, SpringsStepWithTheirVelocityDashpotsSeeTheirs) {
+  // --dashpot-velocity predicted: the springs advance by dt times contactVelocity (relativeSpin),
+  // the dashpots see dashpotContactVelocity (dashpotSpin). Below the yield, one step from zero:
+  // f = -k v dt - eta v_d.
+  const PairParameters p = pairWith(0.5, 0.05, 0);
+  const double reff = 1e-5, dt = 1e-7;
+  const Vec3 n = Vec3(0, 0, 1), v(1e-4, 0, 0), vd(3e-4, -2e-4, 5e-4), w(0, 30, 0), wd(20, -10, 7);
+  ContactGeometry g = touching(n, 1e-7, 0.0, reff);
+  g.contactVelocity = v, g.dashpotContactVelocity = vd;
+  g.relativeSpin = w, g.dashpotSpin = wd;
+  Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
+  ContactResponse r;
+  respond<ContactLaw<LV, SF, RF>>(p, g, dt, &sliding, &rolling, r);
+  const Vec3 vdTangential = vd - n * n.dot(vd);
+  const Vec3 fs = -p.slidingStiffness * v * dt - p.slidingDamping * vdTangential;
+  EXPECT_NEAR((sliding - v * dt).norm(), 0.0, 1e-15 * v.norm() * dt);
+  EXPECT_NEAR((r.force - r.force.dot(n) * n - fs).norm(), 0.0, 1e-12 * fs.norm());
+  const double arm = 2.0 * reff;
+  const Vec3 fr = -p.rollingStiffness * arm * w.cross(n) * dt - p.rollingDamping * arm * wd.cross(n);
+  EXPECT_NEAR((rolling - arm * w.cross(n) * dt).norm(), 0.0, 1e-15 * arm * w.norm() * dt);
+  EXPECT_NEAR((r.rollingTorque - arm * n.cross(fr)).norm(), 0.0, 1e-12 * arm * fr.norm());
+  // at the yield Luding's rule keeps the force that of spring and dashpot: s = -(f + eta v_d)/k
+  PairParameters weak = p;
+  weak.slidingFriction = 1e-3;
+  sliding.setZero();
+  r = ContactResponse();
+  respond<ContactLaw<LV, SF>>(weak, g, dt, &sliding, nullptr, r);
+  const Vec3 ft = r.force - r.force.dot(n) * n;
+  EXPECT_NEAR(ft.norm(), 1e-3 * 2.2 * 1e-7, 1e-12 * 2.2e-10);
+  EXPECT_NEAR((-p.slidingStiffness * sliding - p.slidingDamping * vdTangential - ft).norm(), 0.0, 1e-12 * ft.norm());
+}
+
 TEST(RollingFriction, TorqueOpposesRelativeSpinAndSaturatesAtEffectiveDiameterArm) {
   const PairParameters p = pairWith(0, 0.05, 0);
   const double reff = 1e-5, dt = 1e-7, fn = 2.2 * 1e-7;

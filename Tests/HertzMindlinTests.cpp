@@ -153,6 +153,24 @@ TEST(MindlinSliding, StiffnessIsEightGStarSqrtRDeltaBelowTheCap) {
   EXPECT_NEAR((r.torqueI + g.armI * g.normal.cross(f)).norm(), 0.0, 1e-12 * g.armI * f.norm());
 }
 
+TEST(MindlinSliding, SpringStepsWithContactVelocityDashpotSeesItsOwn) {
+  // --dashpot-velocity predicted: the displacement advances by dt contactVelocity, the dashpot
+  // sees dashpotContactVelocity; below the cap f = -S_t v dt - eta_t v_d.
+  const PairParameters p = hertzPair(0.5, 0.4);
+  const double reff = 0.1, d = 2e-5, dt = 1e-6, mass = 11.3, v = 1e-5;
+  ContactGeometry g = contact(Vec3::UnitZ(), d, 0.0, reff, mass);
+  g.contactVelocity = Vec3(v, 0, 0);
+  g.dashpotContactVelocity = Vec3(0.5 * v, 2.0 * v, 1.0);  // its normal part must be ignored
+  MindlinSliding::History h;
+  ContactResponse r;
+  const Vec3 f = mindlinStep(p, g, hertzForce(p, d, reff), dt, h, r);
+  const double st = 8.0 * kGStar * std::sqrt(reff * d), eta = p.hertzDampingFactor * std::sqrt(st * mass);
+  const Vec3 expected = -st * Vec3(v * dt, 0, 0) - eta * Vec3(0.5 * v, 2.0 * v, 0);
+  ASSERT_LT(expected.norm(), 0.4 * hertzForce(p, d, reff));  // below the cap
+  EXPECT_NEAR((f - expected).norm(), 0.0, 1e-9 * expected.norm());
+  EXPECT_NEAR((h.spring - Vec3(v * dt, 0, 0)).norm(), 0.0, 1e-15 * v * dt);
+}
+
 TEST(MindlinSliding, CoulombCapAtMuFnAndSpringAloneAtTheLimit) {
   const PairParameters p = hertzPair(0.5, 0.4);  // e = 0.5: a strong tangential dashpot
   const double reff = 0.1, d = 2e-5, dt = 1e-6, mass = 11.3;
@@ -228,6 +246,12 @@ TEST(RollingConstantTorque, TorqueIsMuRFnRStarAgainstTheRollingSpin) {
   ContactResponse twist;
   ContactLaw<Hertz, NoSliding, RollingConstantTorque>::respond(p, g, 1e-7, h, twist);
   EXPECT_NEAR(twist.torqueI.norm(), 0.0, 1e-12 * m);
+  // a velocity-dependent torque: its direction comes from the spin the dashpots see
+  g.relativeSpin = rolling;
+  g.dashpotSpin = -rolling;
+  ContactResponse reversed;
+  ContactLaw<Hertz, NoSliding, RollingConstantTorque>::respond(p, g, 1e-7, h, reversed);
+  EXPECT_NEAR(reversed.torqueI.normalized().dot(rolling.normalized()), 1.0, 1e-12);
 }
 
 TEST(PairParameters, EStarAndGStarMixTheTwoMaterialsAndARigidWallAddsNoCompliance) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "Species/HertzCollision.h"
+#include "Species/PairParameters.h"
 #include "Tests/TestScene.h"
 
 namespace dpm {
@@ -165,6 +167,61 @@ TEST(KernelPhysics, RestitutionAndContactDurationMatchClosedForm) {
         EXPECT_LT(worstE[0], 5e-3) << label;
       }
     }
+}
+
+// Head-on Hertz collision of two equal spheres (R = 20 um, E = 1e7 Pa, nu = 0.3) at 0.1 m/s, the
+// dashpot made for restitution e: e_sim / e_Hertz - 1, with e_Hertz the damped Hertz contact's
+// restitution (hertzRestitution), at dt = ratio t_c (t_c: the undamped Hertz contact time) and
+// with the contact's start at `phase` within a step.
+double hertzRestitutionError(double e, double ratio, double phase, const std::string& dashpots) {
+  const double r = 20e-6, speed = 0.1;
+  SpeciesParameters sp;
+  sp.density = test::density;
+  sp.youngsModulus = 1e7;
+  sp.poissonRatio = 0.3;
+  sp.restitution = e;
+  const PairParameters pair = PairParameters::from(sp);
+  const double tc = hertzContactTime(pair.effectiveModulus, 0.5 * r, 0.5 * mass(r), speed), dt = ratio * tc;
+  const double gap = (10.0 + phase) * speed * dt;
+  Scene s;
+  test::ContactWatch watch;
+  s.setup = [&](Scene& sc) {
+    sc.species().add(sp);
+    sc.setGravity(Vec3::Zero());
+    sc.particles().add(Vec3::Zero(), Vec3::Zero(), r, test::density, 0);
+    sc.particles().add(Vec3(0, 0, 2 * r + gap), Vec3(0, 0, -speed), r, test::density, 0);
+  };
+  s.after = [&](Scene& sc) {
+    const ParticleStore& p = sc.particles();
+    watch.observe(sc.time(), 2 * r - (p.position[1] - p.position[0]).norm());
+  };
+  s.proceed = [&](Scene&) { return !watch.over(); };
+  s.run("hertz_order", 10 * tc,
+        {"--normal", "hertz", "--impact-speed", "0.1", "--time-step", test::number(dt), "--dashpot-velocity", dashpots});
+  const ParticleStore& p = s.particles();
+  return (p.velocity[1].z() - p.velocity[0].z()) / speed / hertzRestitution(pair.hertzDampingFactor) - 1.0;
+}
+
+TEST(KernelPhysics, PredictedDashpotsShrinkTheHertzRestitutionBias) {
+  // The Hertz dashpot (Tsuji's form) with either dashpot velocity, e = 0.2, the error of e averaged
+  // over 16 starts at t_c/50 and t_c/200 (measured: half-step -2.2e-2 and -5.4e-3, first order;
+  // predicted -2.0e-3 and -2.5e-4, an order of about 1.5, not 2: the Tsuji dashpot grows as
+  // delta^1/4 d(delta)/dt, which is not smooth where the contact begins and ends). With predicted
+  // dashpots the mean error must be below a sixth of the default's at t_c/50 and a tenth at
+  // t_c/200, and fall more than 4-fold (first order) between them.
+  double predicted[2] = {0, 0}, halfStep[2] = {0, 0};
+  const double ratios[2] = {0.02, 0.005};
+  for (int k = 0; k < 2; ++k)
+    for (int phase = 0; phase < 16; ++phase) {
+      predicted[k] += hertzRestitutionError(0.2, ratios[k], (phase + 0.5) / 16, "predicted") / 16;
+      halfStep[k] += hertzRestitutionError(0.2, ratios[k], (phase + 0.5) / 16, "half-step") / 16;
+    }
+  std::cout << "Hertz e = 0.2: mean relative error of e at t_c/50, /200: predicted " << predicted[0] << ", "
+            << predicted[1] << " (ratio " << predicted[0] / predicted[1] << "); half-step " << halfStep[0] << ", "
+            << halfStep[1] << " (ratio " << halfStep[0] / halfStep[1] << ")\n";
+  EXPECT_LT(std::abs(predicted[0]), std::abs(halfStep[0]) / 6.0);
+  EXPECT_LT(std::abs(predicted[1]), std::abs(halfStep[1]) / 10.0);
+  EXPECT_GT(std::abs(predicted[0] / predicted[1]), 5.0);
 }
 
 // A sphere (R = 20 um) at rest on a plane inclined by theta, mu_s = 0.2 (tan theta_c = 3.5 mu_s =
