@@ -68,6 +68,9 @@ def main():
     # the dashpots' velocity (Kernel/Simulation.cpp, docs/architecture.md#the-time-step)
     expect_refusal(blade, out, ["--dashpot-velocity", "full-step"], "--dashpot-velocity", "half-step, predicted")
     expect_refusal(wall, out, ["--dashpot-velocity", ""], "--dashpot-velocity", "half-step, predicted")
+    # predicted dashpots have a smaller stable step: t_c/10 is within the default's limit, not theirs
+    expect_refusal(blade, out, ["--dashpot-velocity", "predicted", "--time-step-ratio", "0.1"], "--time-step-ratio",
+                   "exceeds the stability limit", "with --dashpot-velocity predicted")
     expect_refusal(wall, out, ["--poisson-ratio", "0.5"], "--poisson-ratio", "< 0.5")
     expect_refusal(blade, out, ["--gap", "0"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--gap", "-1e-4"], "--gap", "0 < gap")
