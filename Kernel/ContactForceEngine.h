@@ -36,7 +36,6 @@ class ContactForceEngine final : public ForceEngine {
                                  double radiusJ, double speed) const override {
     return Law::NormalModel::collision(mixed, pair, radiusI, radiusJ, speed, dashpots_);
   }
-  DashpotVelocity dashpotVelocity() const override { return dashpots_; }
 
   void addContactForces(ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
                         const Walls& walls, double dt, double largestRadius, Dissipation& dissipation,

@@ -40,7 +40,6 @@ class ForceEngine {
   // constants at impact speed `speed` (the linear law's do not depend on it), with the run's dashpots.
   virtual OscillatorProperties collision(const SpeciesParameters& mixed, const PairParameters& pair, double radiusI,
                                          double radiusJ, double speed) const = 0;
-  virtual DashpotVelocity dashpotVelocity() const = 0;
 
   // The forces, torques and dissipation of all contacts of one step (pairs, then walls in order).
   virtual void addContactForces(ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table,

@@ -13,7 +13,6 @@ namespace dpm {
 
 enum class DashpotVelocity { halfStep, predicted };
 
-inline const char* dashpotVelocityName(DashpotVelocity d) { return d == DashpotVelocity::predicted ? "predicted" : "half-step"; }
 inline std::vector<std::string> dashpotVelocityNames() { return {"half-step", "predicted"}; }
 // The choice of this name (one of dashpotVelocityNames(); Options has checked it).
 inline DashpotVelocity dashpotVelocityOf(const std::string& name) {
