@@ -14,8 +14,9 @@ template <class Law>
 class ContactForceEngine final : public ForceEngine {
  public:
   using History = typename Law::History;
-  explicit ContactForceEngine(std::size_t walls, DashpotVelocity dashpots = DashpotVelocity::halfStep)
-      : dashpots_(dashpots), wallContacts_(walls) {}
+  ContactForceEngine(std::size_t walls, AdhesionRangeSprings rangeSprings,
+                     DashpotVelocity dashpots = DashpotVelocity::halfStep)
+      : rangeSprings_(rangeSprings), dashpots_(dashpots), wallContacts_(walls) {}
 
   std::string describe() const override { return Law::describe(); }
   bool keepsHistory() const override { return Law::hasHistory; }
@@ -142,12 +143,14 @@ class ContactForceEngine final : public ForceEngine {
   void addForces(ParticleStore& p, const NeighbourList& nl, const SpeciesTable& table, const PeriodicBox& box,
                  const Walls& walls, double dt, double largestRadius, Dissipation& dissipation, ForceTally& tally,
                  PairPassScratch& scratch, ThreadPool& pool) {
-    addPairForces<Law, Dashpots>(p, nl, pairHistory_, table, box, dt, dissipation, tally, scratch, pool);
+    addPairForces<Law, Dashpots>(p, nl, pairHistory_, table, box, dt, rangeSprings_, dissipation, tally, scratch,
+                                  pool);
     for (std::size_t w = 0; w < walls.size(); ++w)
       addWallForces<Law, Dashpots>(p, *walls[w], std::uint32_t(w), wallContacts_[w], table, dt, largestRadius,
-                                   dissipation, tally, pool);
+                                   rangeSprings_, dissipation, tally, pool);
   }
 
+  AdhesionRangeSprings rangeSprings_;
   DashpotVelocity dashpots_;
   std::vector<History> pairHistory_;  // one per listed pair (empty when the law keeps none)
   std::vector<WallContacts<History>> wallContacts_;  // one per wall

@@ -24,7 +24,7 @@ std::unique_ptr<ForceEngine> makeForceEngine(const ContactLawChoice& choice, std
     using N = decltype(normal);
     checkNamedModels<N>(choice);
     withContactLawOf<N>(choice, [&](auto law) {
-      engine = std::make_unique<ContactForceEngine<decltype(law)>>(walls, dashpots);
+      engine = std::make_unique<ContactForceEngine<decltype(law)>>(walls, choice.rangeSprings, dashpots);
     });
   });
   if (!known)

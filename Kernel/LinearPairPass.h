@@ -26,12 +26,16 @@ struct PairSprings {
   std::size_t stride = 0, slidingOffset = 0, rollingOffset = 0;
 };
 
+// AdhesionPerSpecies: f_max is PairParameters::adhesionForceMax (else adhesionForcePerRadius R_eff);
+// freezeRangeSprings: the springs of pairs in the adhesion range without overlap are kept (else
+// released), as AdhesionRangeSprings says; predictedDashpots: the dashpots see the particles'
+// predicted velocities (DashpotVelocity::predicted).
 #if DPM_HAS_AVX2
-// Predicted: the dashpots see the particles' predicted velocities (--dashpot-velocity predicted).
-template <bool Sliding, bool Rolling, bool Adhesion, bool Predicted>
+template <bool Sliding, bool Rolling, bool Adhesion, bool AdhesionPerSpecies>
 void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const PairSprings& springs,
-                             const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
-                             ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool);
+                             const SpeciesTable& table, const PeriodicBox& box, double dt, bool freezeRangeSprings,
+                             bool predictedDashpots, Dissipation& dissipation, ForceTally& tally,
+                             PairPassScratch& scratch, ThreadPool& pool);
 #endif
 
 }  // namespace dpm

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "Species/AbsentSlots.h"
+#include "Species/AdhesionRangeSprings.h"
 #include "Species/ContactGeometry.h"
 #include "Species/PairParameters.h"
 
@@ -79,7 +80,9 @@ struct ContactLaw {
     else return 0.0;
   }
 
-  // Response of one interacting pair, with the history of this pair.
+  // Response of one interacting pair, with the history of this pair; RangeSprings says what its
+  // springs do in the cohesion range without overlap (a law without range has no such pairs).
+  template <AdhesionRangeSprings RangeSprings = AdhesionRangeSprings::drop>
   static void respond(const PairParameters& p, const ContactGeometry& g, double dt, History& h, ContactResponse& r) {
     double damping = 0.0;
     const double repulsive = Normal::repulsiveForce(p, g, h.normal, damping);
@@ -88,7 +91,8 @@ struct ContactLaw {
     r.force = normalForce * g.normal;
     r.dampingForce = damping * g.normal;
     r.nonConservativeForce = r.dampingForce;
-    if (g.overlap <= 0.0) {  // cohesion range only: no friction, the springs relax
+    if (g.overlap <= 0.0) {  // cohesion range only: no friction
+      if constexpr (RangeSprings == AdhesionRangeSprings::freeze && hasRange) return;  // the springs wait as they are
       r.dissipated += release(p, h, r.dissipatedRolling);
       return;
     }

@@ -54,20 +54,25 @@ dpm_add_unit_test(KernelPhysicsTests KernelPhysicsTests.cpp)
 dpm_add_unit_test(KernelBookkeepingTests KernelBookkeepingTests.cpp)
 dpm_add_unit_test(KickSweepTests KickSweepTests.cpp)
 dpm_add_unit_test(LinearPairPassTests LinearPairPassTests.cpp)
+# The conventions of the paper's code: springs in the adhesion range (drop or freeze) at a wall and in
+# a cohesive scene's energy budget, the per-species f_max of the linear adhesion.
+dpm_add_unit_test(AdhesionConventionTests AdhesionConventionTests.cpp)
 dpm_add_unit_test(WallTests WallTests.cpp)
 dpm_add_unit_test(DrumWallTests DrumWallTests.cpp)
 dpm_add_unit_test(DrumSurfaceTests DrumSurfaceTests.cpp)
 target_link_libraries(DrumSurfaceTests PRIVATE dpm_analysis_drum)
 # The rotating drum (docs/rotating-drum.md): a tiny drum (about 190 particles of D50 = 100 um,
 # 150 rpm, a few seconds) against its reference; bad options refused; 1 and 2 threads
-# bit-identical. (Its physics checks, Tests/drum_tests.py physics, do not hold yet and are not in
-# the suite: see the open findings in docs/rotating-drum.md.)
+# bit-identical; friction raises the dynamic angle (about 1 CPU minute). The speed check
+# (drum_tests.py speeds, a drum of 20 D50 radius, about 2.5 CPU minutes) runs by hand.
 set(DPM_DRUM_TINY --d10 85e-6 --d50 100e-6 --d90 115e-6 --d-min 80e-6 --d-max 120e-6 --eta-n 1.5e-5
     --drum-radius 0.75e-3 --drum-width 0.26e-3 --fill 0.35 --settle-time-max 0.04 --rpm 150
     --startup-revolutions 0.05 --measure-revolutions 0.1 --samples 5)
 dpm_add_selftest(RotatingDrumTiny RotatingDrum ${DPM_DRUM_TINY})
 add_test(NAME badinput.RotatingDrum COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/drum_tests.py badinput
          $<TARGET_FILE:RotatingDrum> ${CMAKE_CURRENT_BINARY_DIR}/drum/badinput)
+add_test(NAME drum.FrictionRaisesTheAngle COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/drum_tests.py friction
+         $<TARGET_FILE:RotatingDrum> ${CMAKE_CURRENT_BINARY_DIR}/drum/friction)
 add_test(NAME reproducible.RotatingDrum
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:RotatingDrum>
                  ${CMAKE_CURRENT_BINARY_DIR}/reproducible/RotatingDrum ${DPM_DRUM_TINY})
@@ -78,9 +83,16 @@ set(DPM_TINY_SCENE --width 0.2e-3 --length 1.6e-3 --powder-volume 0.016e-9 --hea
     --layer-x-min 0.6e-3 --layer-x-max 1.5e-3 --tool-speed 0.1 --mu-s 0.1 --mu-r 0.005)
 dpm_add_selftest(BladeSpreadingTiny BladeSpreading ${DPM_TINY_SCENE})
 dpm_add_selftest(RollerSpreadingTiny RollerSpreading ${DPM_TINY_SCENE} --bond-number 4)
+# (Bo 4 with the springs frozen in the adhesion range, the spreading drivers' default, named here)
 add_test(NAME reproducible.BladeSpreading
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_reproducibility.sh $<TARGET_FILE:BladeSpreading>
-                 ${CMAKE_CURRENT_BINARY_DIR}/reproducible/BladeSpreading ${DPM_TINY_SCENE} --bond-number 4)
+                 ${CMAKE_CURRENT_BINARY_DIR}/reproducible/BladeSpreading ${DPM_TINY_SCENE} --bond-number 4
+                 --adhesion-range-springs freeze)
+# The adhesion conventions' defaults: freeze for the powder drivers, drop for the others, f_max per
+# pair; the blade's default run equals an explicit freeze, and drop changes it (about 10 s).
+add_test(NAME conventions.AdhesionDefaults
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/adhesion_defaults_test.py ${PROJECT_BINARY_DIR}/Drivers
+                 ${CMAKE_CURRENT_BINARY_DIR}/conventions/defaults ${DPM_TINY_SCENE} --bond-number 4)
 dpm_add_unit_test(CoarseGrainingTests CoarseGrainingTests.cpp)
 target_link_libraries(CoarseGrainingTests PRIVATE dpm_analysis)
 dpm_add_unit_test(LayerUniformityTests LayerUniformityTests.cpp)
@@ -118,10 +130,12 @@ add_test(NAME restart.MultiLayerSpreadingBetweenLayers
                  ${CMAKE_CURRENT_BINARY_DIR}/multilayer/restart ${DPM_MULTILAYER_TINY} --bond-number 4
                  --tool roller --layers 2)
 
-# Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped.
+# Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped
+# (with cohesion and the springs frozen in the adhesion range: they are carried through the restart).
 add_test(NAME restart.RollerSpreadingKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:RollerSpreading>
-                 ${CMAKE_CURRENT_BINARY_DIR}/restart/RollerSpreading ${DPM_TINY_SCENE} --bond-number 4)
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/RollerSpreading ${DPM_TINY_SCENE} --bond-number 4
+                 --adhesion-range-springs freeze)
 dpm_add_unit_test(MasterCurveFitTests MasterCurveFitTests.cpp)
 target_link_libraries(MasterCurveFitTests PRIVATE dpm_analysis)
 dpm_add_unit_test(XdmfWriterTests XdmfWriterTests.cpp)
@@ -144,6 +158,8 @@ set_tests_properties(study.local_tiny study.slurm_tiny PROPERTIES RESOURCE_LOCK 
 # recovered from its own result (ParticleWallImpact; the fake driver with noise); a target out of
 # reach; resuming without rerunning a finished case; bad input; a calibration on the local SLURM cluster.
 set(calibrate_tests ${CMAKE_CURRENT_SOURCE_DIR}/study_calibrate_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# The validation report's verdicts on synthetic results that obey, or break, the paper's statements.
+add_test(NAME study.validation_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation_report_test.py ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/study/validation_report)
 add_test(NAME study.calibrate_root_finder COMMAND /usr/bin/python3 ${calibrate_tests} RootFinder)
 add_test(NAME study.calibrate_recovers COMMAND /usr/bin/python3 ${calibrate_tests} Recovers)
 add_test(NAME study.calibrate_unreachable COMMAND /usr/bin/python3 ${calibrate_tests} Unreachable)
@@ -236,6 +252,8 @@ dpm_add_unit_test(ExternalForceTests ExternalForceTests.cpp)
 # surface height and Hausner ratio against hand-computed cases.
 dpm_add_unit_test(CalibrationAnalysisTests CalibrationAnalysisTests.cpp)
 target_link_libraries(CalibrationAnalysisTests PRIVATE dpm_analysis)
+# The ApparentDensity cup's tap (drop and sine) against its closed forms.
+dpm_add_unit_test(TapMotionTests TapMotionTests.cpp)
 # AngleOfRepose on a tiny heap (0.5 mm plate, 0.17 mm slice, 0.01 mm^3 poured, Bo 4; about 2 s of
 # CPU): the stored reference, and 1 and 2 threads bit-identical; the physics check: frictionless
 # spheres heap at a few degrees, mu_s 0.5 / mu_r 0.4 at more than 20 (about 15 s of CPU).

@@ -58,6 +58,11 @@ def main():
                    "--rolling", "'spring' needs --normal linear")
     expect_refusal(blade, out, ["--tangential", "mindlin"], "--tangential", "'mindlin' needs --normal hertz")
     expect_refusal(blade, out, ["--cohesion", "sjkr", "--bond-number", "4"], "--cohesion", "needs --normal hertz")
+    # the adhesion conventions (docs/contact-laws.md): their values, and species f_max only for the linear adhesion
+    expect_refusal(blade, out, ["--adhesion-range-springs", "keep"], "--adhesion-range-springs", "drop, freeze")
+    expect_refusal(wall, out, ["--adhesion-force-max", "wall"], "--adhesion-force-max", "pair, species")
+    expect_refusal(blade, out, ["--normal", "hertz", "--youngs-modulus", "1e6", "--bond-number", "4",
+                                "--adhesion-force-max", "species"], "--adhesion-force-max", "--cohesion sjkr")
     expect_refusal(blade, out, ["--normal", "hertz"], "--youngs-modulus", "needs Young's modulus > 0")
     expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9"], "--restitution", "0 < e <= 1")
     expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9", "--restitution", "0.5",
@@ -164,6 +169,8 @@ def main():
     expect_refusal(cup, out, ["--taps", "-1"], "--taps", "0 <= taps <= 100000")
     expect_refusal(cup, out, ["--tap-amplitude", "0.6e-3"], "--tap-amplitude", "--cup-height")
     expect_refusal(cup, out, ["--tap-frequency", "0"], "--tap-frequency", "0 < tap-frequency")
+    expect_refusal(cup, out, ["--tap-frequency", "100"], "--tap-frequency", "throws the powder", "tap-frequency <= 70.5")
+    expect_refusal(cup, out, ["--tap-mode", "shake"], "--tap-mode", "drop, sine")
     expect_refusal(cup, out, ["--cup-height", "0.2e-3"], "--cup-height", "--d-max")
     expect_refusal(cup, out, ["--mu-s", "11"], "--mu-s", "0 <= mu-s <= 10")
     return 0
