@@ -137,15 +137,18 @@ def restart(multi, single, out, options):
     os.makedirs(out)
     common = ["--quiet", "--restart-interval", "0.004"] + options
     straight, killed = os.path.join(out, "straight"), os.path.join(out, "killed")
+    started = time.time()
     run([multi, "--threads", "1", "--out", straight] + common)
+    # layer 1 comes before the end of the straight run: twice its time allows for a busier machine
+    wait = max(300.0, 2.0 * (time.time() - started))
     proc = subprocess.Popen([multi, "--threads", "2", "--out", killed] + common, stdout=subprocess.DEVNULL)
-    deadline = time.time() + 300
+    deadline = time.time() + wait
     while not layer_one_in_checkpoint(killed):
         if proc.poll() is not None:
             fail("the run finished before it could be killed after layer 1: make the scene longer")
         if time.time() > deadline:
             proc.kill()
-            fail("no checkpoint after layer 1 within 300 s")
+            fail(f"no checkpoint after layer 1 within {wait:.0f} s")
         time.sleep(0.2)
     restart_file = os.path.join(killed, "run.restart")
     while not (os.path.exists(restart_file) and
