@@ -10,5 +10,5 @@ add_executable(FitMasterCurve Spreading/FitMasterCurve.cpp)
 target_link_libraries(FitMasterCurve PRIVATE dpm_analysis)
 
 # The free surface and dynamic angle of repose in a rotating drum (Drum/; the RotatingDrum driver).
-add_library(dpm_analysis_drum STATIC Drum/DrumSurface.cpp)
+add_library(dpm_analysis_drum STATIC Drum/DrumSurface.cpp Drum/Avalanches.cpp)
 target_link_libraries(dpm_analysis_drum PUBLIC dpm_analysis)

@@ -61,6 +61,8 @@ dpm_add_unit_test(WallTests WallTests.cpp)
 dpm_add_unit_test(DrumWallTests DrumWallTests.cpp)
 dpm_add_unit_test(DrumSurfaceTests DrumSurfaceTests.cpp)
 target_link_libraries(DrumSurfaceTests PRIVATE dpm_analysis_drum)
+dpm_add_unit_test(DrumAvalancheTests DrumAvalancheTests.cpp)
+target_link_libraries(DrumAvalancheTests PRIVATE dpm_analysis_drum)
 # The rotating drum (docs/rotating-drum.md): a tiny drum (about 190 particles of D50 = 100 um,
 # 150 rpm, a few seconds) against its reference; bad options refused; 1 and 2 threads
 # bit-identical; friction raises the dynamic angle (about 1 CPU minute). The speed check

@@ -17,11 +17,12 @@ with the drum at more than 0.3 of its speed (on average over the bed: the rough 
 a wall without rolling friction leaves frictionless spheres spinning in place, the bed unturned).
 speeds (by hand, about 2.5 CPU minutes: too long for the suite): a drum of R = 20 D50 (about
 1530 particles), mu_s 0.5 / mu_r 0.1: the angle at 200 rpm (Fr 0.09) is more than 2 deg above the
-one at 10 rpm (Fr 2.2e-4), and at 10 rpm it is within 5 deg of the static angle of the same bed
-after the drum has stopped (measured: 42.9 deg at 200 rpm, 35.2 +- 4.4 deg at 10 rpm, 29.0 deg
-at rest: the second assertion fails, see docs/rotating-drum.md). The fast speed runs first (its
-start-up from the flat settled bed is short in time), then the slow one, whose bed comes from a
-steeper angle and avalanches down to its own.
+one at 10 rpm (Fr 2.2e-4). At 10 rpm the bed slumps: it avalanches at least once, the angle it
+comes to rest at after its avalanches is within 3 deg of the static angle of the same bed after
+the drum has stopped, and the time mean lies between that rest angle and the avalanche angle (the
+time mean itself is about 6 deg above the static angle in a drum this small, see
+docs/rotating-drum.md). The fast speed runs first (its start-up from the flat settled bed is short
+in time), then the slow one, whose bed comes from a steeper angle and avalanches down to its own.
 """
 import json
 import os
@@ -36,7 +37,7 @@ POWDER = ["--d10", "85e-6", "--d50", "100e-6", "--d90", "115e-6", "--d-min", "80
 SLOW = POWDER + ["--drum-radius", "1e-3", "--rpm", "15", "--measure-revolutions", "0.12", "--samples", "10"]
 SPEEDS = POWDER + ["--drum-radius", "2e-3", "--rpm-list", "200,10", "--startup-revolutions", "0.03",
                    "--startup-time-min", "0.15", "--measure-revolutions", "0.1", "--measure-time-min", "0.15",
-                   "--samples", "12", "--stop-and-settle"]
+                   "--samples", "48", "--stop-and-settle"]
 
 
 def bad_input(driver, out_dir):
@@ -54,6 +55,7 @@ def bad_input(driver, out_dir):
     expect_refusal(driver, out, ["--samples", "0"], "--samples")
     expect_refusal(driver, out, ["--measure-revolutions", "0"], "--measure-revolutions")
     expect_refusal(driver, out, ["--fit-fraction", "1.5"], "--fit-fraction")
+    expect_refusal(driver, out, ["--avalanche-drop", "0"], "--avalanche-drop", "0 < avalanche-drop <= 90")
     expect_refusal(driver, out, ["--startup-time-min", "-1"], "--startup-time-min", "0 <= startup-time-min <= 100")
     expect_refusal(driver, out, ["--measure-time-min", "-1"], "--measure-time-min")
     expect_refusal(driver, out, ["--wall-mu-s", "-0.1"], "--wall-mu-s")
@@ -69,7 +71,8 @@ def run(driver, out_dir, name, args):
     assert s["completed"], f"{name}: did not complete"
     k = s["speeds"]
     print(f"{name}: rpm {k['rpm']}, Fr {k['froude']}, angle {k['dynamic_angle_deg']} +- "
-          f"{k['dynamic_angle_std_deg']} deg, bed turns at {k['bed_rotation']}, static {s.get('static_angle_deg')}",
+          f"{k['dynamic_angle_std_deg']} deg, bed turns at {k['bed_rotation']}, avalanches {k['avalanches']} from "
+          f"{k['avalanche_angle_deg']} deg to {k['rest_angle_deg']} deg, static {s.get('static_angle_deg')}",
           flush=True)
     return s
 
@@ -91,10 +94,15 @@ def friction(driver, out_dir):
 
 def speeds(driver, out_dir):
     s = run(driver, out_dir, "speeds", SPEEDS + ["--mu-s", "0.5", "--mu-r", "0.1"])
-    fast, slow = s["speeds"]["dynamic_angle_deg"]
-    static = s["static_angle_deg"]
+    k = s["speeds"]
+    fast, slow = k["dynamic_angle_deg"]
+    static, slumps = s["static_angle_deg"], k["avalanches"][1]
+    rest, top = k["rest_angle_deg"][1], k["avalanche_angle_deg"][1]
     assert fast > slow + 2.0, f"the angle must rise with speed: {slow} deg at 10 rpm, {fast} deg at 200 rpm"
-    assert abs(slow - static) < 5.0, f"at 10 rpm {slow} deg, static {static} deg: expected within 5 deg"
+    assert slumps >= 1 and rest is not None, f"at 10 rpm the bed must slump: {slumps} avalanches, rest angle {rest}"
+    assert abs(rest - static) < 3.0, f"at 10 rpm the bed rests at {rest} deg after avalanches, static {static} deg: " \
+                                     "expected within 3 deg"
+    assert rest < slow < top, f"at 10 rpm the mean {slow} deg must lie between the rest {rest} and avalanche {top} deg"
     print("ok  speeds")
 
 

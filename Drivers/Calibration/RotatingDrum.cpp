@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "Analysis/Drum/Avalanches.h"
 #include "Boundaries/RandomFill.h"
 #include "IO/Hdf5Writer.h"
 #include "IO/RestartFile.h"
@@ -96,6 +97,9 @@ void RotatingDrum::addOptions(Options& o) {
         Range::between(0.1, 10.0));
   o.add("fit-fraction", fitFraction_, "-", "middle part of the surface's extent across the drum fitted by the line",
         {0.0, 1.0, true, false});
+  o.add("avalanche-drop", avalancheDrop_, "deg", "a fall of the angle by more than this from its last high is an "
+        "avalanche of a slumping bed (the high its avalanche angle, the following low its rest angle)",
+        {0.0, 90.0, true, false});
 }
 
 void RotatingDrum::setupInitialConditions() {
@@ -263,12 +267,17 @@ void RotatingDrum::actionsAfterSolve() {
   const double R = drumRadius_, g = -gravity().z();
   JsonObject speeds;
   std::vector<double> rpm, omega, froude, angle, angleStd, count, rotation, start;
+  std::vector<double> avalancheAngle, restAngle, avalanches;
   for (std::size_t k = 0; k < rpms_.size(); ++k) {
     std::vector<double> a, b;
     for (const Sample& s : samplesPerSpeed_[k]) {
       if (std::isfinite(s.angleDeg)) a.push_back(s.angleDeg);
       b.push_back(s.bedRotation);
     }
+    const Avalanches slumps = findAvalanches(a, avalancheDrop_);
+    avalancheAngle.push_back(slumps.meanStartAngle());
+    restAngle.push_back(slumps.meanRestAngle());
+    avalanches.push_back(double(slumps.startAngles.size()));
     rpm.push_back(rpms_[k]);
     omega.push_back(angularVelocity(k));
     froude.push_back(angularVelocity(k) * angularVelocity(k) * R / g);  // Fr = w^2 R / g
@@ -280,6 +289,7 @@ void RotatingDrum::actionsAfterSolve() {
   speeds.set("rpm", rpm).set("angular_velocity", omega).set("froude", froude);
   speeds.set("dynamic_angle_deg", angle).set("dynamic_angle_std_deg", angleStd).set("samples", count);
   speeds.set("bed_rotation", rotation);
+  speeds.set("avalanches", avalanches).set("avalanche_angle_deg", avalancheAngle).set("rest_angle_deg", restAngle);
   JsonObject& j = summary();
   j.set("surface_method", "coarse-grained volume fraction contour at half the bulk value, line over the middle");
   j.set("particles_filled", filled_);
@@ -294,6 +304,7 @@ void RotatingDrum::actionsAfterSolve() {
   j.set("speeds", speeds);
   j.set("dynamic_angle_deg", angle.front());
   j.set("dynamic_angle_std_deg", angleStd.front());
+  j.set("rest_angle_deg", restAngle.front());
   if (stopAndSettle_) {
     j.set("static_angle_deg", staticValid_ && phase_ == Phase::Done ? staticAngle_ : NAN);
     j.set("stop_end_time", stopEnd_);
@@ -305,7 +316,11 @@ void RotatingDrum::actionsAfterSolve() {
   for (std::size_t k = 0; k < rpms_.size(); ++k)
     std::cout << "RotatingDrum: " << text(rpm[k]) << " rpm (Fr = " << text(froude[k]) << "): dynamic angle "
               << text(angle[k]) << " deg, std " << text(angleStd[k]) << " deg over " << count[k]
-              << " samples; bed turns at " << text(rotation[k]) << " of the drum\n";
+              << " samples; bed turns at " << text(rotation[k]) << " of the drum"
+              << (avalanches[k] > 0 ? "; " + text(avalanches[k]) + " avalanches from " + text(avalancheAngle[k]) +
+                                          " deg, at rest at " + text(restAngle[k]) + " deg"
+                                    : std::string())
+              << "\n";
   if (stopAndSettle_ && phase_ == Phase::Done)
     std::cout << "RotatingDrum: after stopping, static angle " << text(staticAngle_) << " deg\n";
 }

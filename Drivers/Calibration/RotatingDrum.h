@@ -74,6 +74,7 @@ class RotatingDrum : public Simulation {
   double settleSpeed_ = 5e-3, settleTimeMax_ = 0.08;
   bool stopAndSettle_ = false;
   double cgWidthRatio_ = 1.0, fitFraction_ = 0.6;
+  double avalancheDrop_ = 5.0;  // deg
 
   std::vector<double> rpms_;
   CylinderWall* drum_ = nullptr;
