@@ -21,6 +21,13 @@ std::string number(double v) {
 std::string withUnit(const std::string& help, const std::string& unit) {
   return unit.empty() ? help : help + " [" + unit + "]";
 }
+bool unbounded(const Range& r) {
+  return r.lo == -std::numeric_limits<double>::infinity() && r.hi == std::numeric_limits<double>::infinity();
+}
+// The help of a ranged option ends with the range that the checks enforce.
+std::string withRange(const std::string& help, const Range& range, const std::string& name) {
+  return unbounded(range) ? help : help + "; allowed: " + range.describe(name);
+}
 }  // namespace
 
 bool Range::contains(double v) const {
@@ -31,8 +38,7 @@ bool Range::contains(double v) const {
 }
 
 std::string Range::describe(const std::string& name) const {
-  if (lo == -std::numeric_limits<double>::infinity() && hi == std::numeric_limits<double>::infinity())
-    return name + " any finite number";
+  if (unbounded(*this)) return name + " any finite number";
   std::string s;
   if (lo > -std::numeric_limits<double>::infinity()) s += number(lo) + (loOpen ? " < " : " <= ");
   s += name;
@@ -49,7 +55,7 @@ Options::Options(const std::string& caption) : description_(caption) {
 void Options::add(const std::string& name, double& target, const std::string& unit, const std::string& help,
                   Range range) {
   description_.add_options()(name.c_str(), po::value<double>(&target)->default_value(target, number(target)),
-                             withUnit(help, unit).c_str());
+                             withRange(withUnit(help, unit), range, name).c_str());
   checks_.push_back([name, &target, range] {
     if (!range.contains(target))
       throw OptionError("option --" + name + ": " + number(target) + " is out of range; allowed: " +
@@ -59,7 +65,8 @@ void Options::add(const std::string& name, double& target, const std::string& un
 }
 
 void Options::add(const std::string& name, long long& target, const std::string& help, Range range) {
-  description_.add_options()(name.c_str(), po::value<long long>(&target)->default_value(target), help.c_str());
+  description_.add_options()(name.c_str(), po::value<long long>(&target)->default_value(target),
+                             withRange(help, range, name).c_str());
   checks_.push_back([name, &target, range] {
     if (!range.contains(double(target)))
       throw OptionError("option --" + name + ": " + std::to_string(target) + " is out of range; allowed: " +
@@ -69,7 +76,8 @@ void Options::add(const std::string& name, long long& target, const std::string&
 }
 
 void Options::add(const std::string& name, int& target, const std::string& help, Range range) {
-  description_.add_options()(name.c_str(), po::value<int>(&target)->default_value(target), help.c_str());
+  description_.add_options()(name.c_str(), po::value<int>(&target)->default_value(target),
+                             withRange(help, range, name).c_str());
   checks_.push_back([name, &target, range] {
     if (!range.contains(double(target)))
       throw OptionError("option --" + name + ": " + std::to_string(target) + " is out of range; allowed: " +

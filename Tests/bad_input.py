@@ -26,12 +26,22 @@ def expect_refusal(binary, out, args, *needles):
     print(f"ok  {' '.join(args[-2:]) if args else ''}: {message}")
 
 
+def expect_help_ranges(binary, *ranges):
+    """--help states the range that a refusal would name, for each option given."""
+    proc = subprocess.run([binary, "--help"], capture_output=True, text=True, check=True)
+    text = " ".join(proc.stdout.split())  # Boost wraps the help text at any space
+    for allowed in ranges:
+        assert f"allowed: {allowed}" in text, f"{binary} --help does not state 'allowed: {allowed}'"
+    print(f"ok  {os.path.basename(binary)} --help states the ranges")
+
+
 def main():
     bin_dir, out_dir = sys.argv[1:3]
     blade = os.path.join(bin_dir, "Spreading/BladeSpreading")
     roller = os.path.join(bin_dir, "Spreading/RollerSpreading")
     os.makedirs(out_dir, exist_ok=True)
     out = os.path.join(out_dir, "refused")
+    expect_help_ranges(blade, "0 <= mu-s <= 10", "0 < time-step-ratio <= 1", "1 <= threads <= 256")
     expect_refusal(blade, out, ["--mu-s", "-0.1"], "--mu-s", "0 <= mu-s <= 10")
     expect_refusal(blade, out, ["--mu-r", "-1"], "--mu-r", "0 <= mu-r")
     # the powder's friction against the tool and the substrate: the same range as --mu-s, --mu-r
