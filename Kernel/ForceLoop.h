@@ -18,6 +18,7 @@
 #include "Kernel/VectorPath.h"
 #include "Kernel/WallContacts.h"
 #include "Species/ContactLaw.h"
+#include "Species/DashpotVelocity.h"
 #include "Species/LinearViscoelastic.h"
 #include "Species/ReversibleAdhesion.h"
 #include "Species/RollingFriction.h"
@@ -40,7 +41,7 @@ inline void noteOverlap(double overlap, double smallerRadius, std::uint32_t i, s
     tally.maxOverlapAtWall = wall;
   }
 }
-template <class Law>
+template <class Law, DashpotVelocity Dashpots>
 inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCandidate& c) {
   const std::uint32_t i = c.particle;
   ContactGeometry g;
@@ -48,12 +49,22 @@ inline ContactGeometry wallGeometry(const ParticleStore& p, const WallContactCan
   g.overlap = c.overlap;
   g.effectiveRadius = p.radius[i];
   const Vec3 vrel = p.velocity[i] - c.wallVelocity;
-  g.overlapRate = -vrel.dot(g.normal);
   g.armI = p.radius[i] - 0.5 * c.overlap;
   g.armJ = 0.0;
   if constexpr (Law::needsMass) g.effectiveMass = p.mass[i];
   if constexpr (Law::sliding) g.contactVelocity = vrel - g.armI * p.angularVelocity[i].cross(g.normal);
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - c.wallSpin;
+  if constexpr (Dashpots == DashpotVelocity::predicted) {
+    const Vec3 predicted = p.predictedVelocity[i] - c.wallVelocity;
+    g.overlapRate = -predicted.dot(g.normal);
+    if constexpr (Law::sliding)
+      g.dashpotContactVelocity = predicted - g.armI * p.predictedAngularVelocity[i].cross(g.normal);
+    if constexpr (Law::rolling) g.dashpotSpin = p.predictedAngularVelocity[i] - c.wallSpin;
+  } else {
+    g.overlapRate = -vrel.dot(g.normal);
+    if constexpr (Law::sliding) g.dashpotContactVelocity = g.contactVelocity;
+    if constexpr (Law::rolling) g.dashpotSpin = g.relativeSpin;
+  }
   return g;
 }
 }  // namespace detail
@@ -77,7 +88,7 @@ struct PairPassScratch {
 namespace detail {
 // Response of listed pair k = (i, partner[k]) with history h; false when the pair does not
 // interact (its history, if any, is released and its energy added to `dissipated`).
-template <class Law, AdhesionRangeSprings RangeSprings>
+template <class Law, AdhesionRangeSprings RangeSprings, DashpotVelocity Dashpots>
 inline bool pairResponse(const ParticleStore& p, const NeighbourList& nl, const PairParameters& pp, std::size_t i,
                          std::uint32_t k, const PeriodicBox& box, double dt, typename Law::History& h,
                          ContactResponse& resp, double& dissipated, double& dissipatedRolling, ForceTally& tally) {
@@ -100,12 +111,24 @@ inline bool pairResponse(const ParticleStore& p, const NeighbourList& nl, const 
   g.effectiveRadius = Law::hasRange ? reff : ri * rj / sumR;
   if constexpr (Law::needsMass) g.effectiveMass = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
   const Vec3 vrel = p.velocity[i] - p.velocity[j];
-  g.overlapRate = -vrel.dot(g.normal);
   g.armI = ri - 0.5 * g.overlap;
   g.armJ = rj - 0.5 * g.overlap;
   if constexpr (Law::sliding)
     g.contactVelocity = vrel - (g.armI * p.angularVelocity[i] + g.armJ * p.angularVelocity[j]).cross(g.normal);
   if constexpr (Law::rolling) g.relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
+  if constexpr (Dashpots == DashpotVelocity::predicted) {
+    const Vec3 predicted = p.predictedVelocity[i] - p.predictedVelocity[j];
+    g.overlapRate = -predicted.dot(g.normal);
+    if constexpr (Law::sliding)
+      g.dashpotContactVelocity =
+          predicted -
+          (g.armI * p.predictedAngularVelocity[i] + g.armJ * p.predictedAngularVelocity[j]).cross(g.normal);
+    if constexpr (Law::rolling) g.dashpotSpin = p.predictedAngularVelocity[i] - p.predictedAngularVelocity[j];
+  } else {
+    g.overlapRate = -vrel.dot(g.normal);
+    if constexpr (Law::sliding) g.dashpotContactVelocity = g.contactVelocity;
+    if constexpr (Law::rolling) g.dashpotSpin = g.relativeSpin;
+  }
   Law::template respond<RangeSprings>(pp, g, dt, h, resp);
   dissipated += resp.dissipated;
   dissipatedRolling += resp.dissipatedRolling;
@@ -178,8 +201,10 @@ PairSprings pairSprings(std::vector<typename Law::History>& history) {
 // block (ascending), its own pairs (partners ascending), then (after the walls) its shares of the
 // crossing pairs, added by addCrossingShares. `rangeSprings`: what the springs of pairs in the
 // cohesion range without overlap do (only laws with a range and springs compile the two ways).
+// With predicted dashpots the particles' predicted velocities must be set (the first half-kick
+// sets them).
 namespace detail {
-template <class Law, AdhesionRangeSprings RangeSprings>
+template <class Law, AdhesionRangeSprings RangeSprings, DashpotVelocity Dashpots>
 void scalarPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typename Law::History>& history,
                       const SpeciesTable& table, const PeriodicBox& box, double dt, Dissipation& dissipation,
                       ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
@@ -200,7 +225,8 @@ void scalarPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typ
         ContactResponse resp;
         typename Law::History none;
         typename Law::History& h = Law::hasHistory ? history[k] : none;
-        const bool acts = pairResponse<Law, RangeSprings>(p, nl, row[p.species[j]], i, k, box, dt, h, resp, di, dri, mine);
+        const bool acts =
+            pairResponse<Law, RangeSprings, Dashpots>(p, nl, row[p.species[j]], i, k, box, dt, h, resp, di, dri, mine);
         if (k < crossingStart) {  // the partner's sums belong to this thread
           if (!acts) continue;
           p.force[j] -= resp.force;
@@ -248,7 +274,7 @@ void scalarPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typ
 }
 }  // namespace detail
 
-template <class Law>
+template <class Law, DashpotVelocity Dashpots = DashpotVelocity::halfStep>
 void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typename Law::History>& history,
                    const SpeciesTable& table, const PeriodicBox& box, double dt, AdhesionRangeSprings rangeSprings,
                    Dissipation& dissipation, ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
@@ -258,13 +284,15 @@ void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typena
     if (vectorPath() == VectorPath::avx2)
       return addLinearPairForcesAvx2<Law::sliding, Law::rolling, Law::adhesion,
                                      std::is_same_v<typename Law::CohesionModel, ReversibleAdhesionPerSpecies>>(
-          p, nl, pairSprings<Law>(history), table, box, dt, rangeSprings == freeze, dissipation, tally, scratch, pool);
+          p, nl, pairSprings<Law>(history), table, box, dt, rangeSprings == freeze,
+          Dashpots == DashpotVelocity::predicted, dissipation, tally, scratch, pool);
 #endif
   if constexpr (Law::hasRange && Law::hasHistory)
     if (rangeSprings == freeze)
-      return detail::scalarPairForces<Law, freeze>(p, nl, history, table, box, dt, dissipation, tally, scratch, pool);
+      return detail::scalarPairForces<Law, freeze, Dashpots>(p, nl, history, table, box, dt, dissipation, tally,
+                                                             scratch, pool);
   (void)rangeSprings;
-  detail::scalarPairForces<Law, drop>(p, nl, history, table, box, dt, dissipation, tally, scratch, pool);
+  detail::scalarPairForces<Law, drop, Dashpots>(p, nl, history, table, box, dt, dissipation, tally, scratch, pool);
 }
 
 // Largest interaction range against a wall of species `wallSpecies` of a particle of any species
@@ -283,7 +311,7 @@ double wallRange(const SpeciesTable& table, std::uint32_t wallSpecies, double la
 // of its old contacts (sorted by slot, as are the candidates) and releases those that ended; the
 // chunks' lists, work and overlaps are then joined in slot order.
 namespace detail {
-template <class Law, AdhesionRangeSprings RangeSprings>
+template <class Law, AdhesionRangeSprings RangeSprings, DashpotVelocity Dashpots>
 void wallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, WallContacts<typename Law::History>& wc,
                 const SpeciesTable& table, double dt, double largestRadius, Dissipation& dissipation,
                 ForceTally& tally, ThreadPool& pool) {
@@ -320,7 +348,7 @@ void wallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, Wal
           if constexpr (Law::hasHistory) h = wc.history[old];
           ++old;
         }
-        const ContactGeometry g = wallGeometry<Law>(p, c);
+        const ContactGeometry g = wallGeometry<Law, Dashpots>(p, c);
         ContactResponse resp;
         Law::template respond<RangeSprings>(pp, g, dt, h, resp);
         p.force[i] += resp.force;
@@ -363,7 +391,7 @@ void wallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex, Wal
 }
 }  // namespace detail
 
-template <class Law>
+template <class Law, DashpotVelocity Dashpots = DashpotVelocity::halfStep>
 void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex,
                    WallContacts<typename Law::History>& wc, const SpeciesTable& table, double dt,
                    double largestRadius, AdhesionRangeSprings rangeSprings, Dissipation& dissipation,
@@ -371,10 +399,10 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex,
   constexpr auto drop = AdhesionRangeSprings::drop, freeze = AdhesionRangeSprings::freeze;
   if constexpr (Law::hasRange && Law::hasHistory)
     if (rangeSprings == freeze)
-      return detail::wallForces<Law, freeze>(p, wall, wallIndex, wc, table, dt, largestRadius, dissipation, tally,
-                                             pool);
+      return detail::wallForces<Law, freeze, Dashpots>(p, wall, wallIndex, wc, table, dt, largestRadius, dissipation,
+                                                       tally, pool);
   (void)rangeSprings;
-  detail::wallForces<Law, drop>(p, wall, wallIndex, wc, table, dt, largestRadius, dissipation, tally, pool);
+  detail::wallForces<Law, drop, Dashpots>(p, wall, wallIndex, wc, table, dt, largestRadius, dissipation, tally, pool);
 }
 
 // Energy stored in all contacts now: normal springs, cohesion potentials, tangential springs.

@@ -28,12 +28,14 @@ struct PairSprings {
 
 // AdhesionPerSpecies: f_max is PairParameters::adhesionForceMax (else adhesionForcePerRadius R_eff);
 // freezeRangeSprings: the springs of pairs in the adhesion range without overlap are kept (else
-// released), as AdhesionRangeSprings says.
+// released), as AdhesionRangeSprings says; predictedDashpots: the dashpots see the particles'
+// predicted velocities (DashpotVelocity::predicted).
 #if DPM_HAS_AVX2
 template <bool Sliding, bool Rolling, bool Adhesion, bool AdhesionPerSpecies>
 void addLinearPairForcesAvx2(ParticleStore& p, const NeighbourList& nl, const PairSprings& springs,
                              const SpeciesTable& table, const PeriodicBox& box, double dt, bool freezeRangeSprings,
-                             Dissipation& dissipation, ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool);
+                             bool predictedDashpots, Dissipation& dissipation, ForceTally& tally,
+                             PairPassScratch& scratch, ThreadPool& pool);
 #endif
 
 }  // namespace dpm

@@ -17,7 +17,7 @@ void Simulation::chooseContactLaw() {
   choice.adhesionForcePerSpecies = adhesionForceMax_ == "species";
   choice.rangeSprings = adhesionRangeSprings_ == "freeze" ? AdhesionRangeSprings::freeze : AdhesionRangeSprings::drop;
   try {
-    engine_ = makeForceEngine(choice, walls_.size());
+    engine_ = makeForceEngine(choice, walls_.size(), dashpotVelocity());
   } catch (const std::invalid_argument& e) {
     throw OptionError(e.what());
   }
@@ -86,11 +86,13 @@ void Simulation::resolveTimeStep() {
   summary_.set("collision_time_shortest", shortest);
   summary_.set("time_step_stability_limit", stable);
   if (!(timeStep_ <= stable) && !force_) {
+    const bool predicted = dashpotVelocity() == DashpotVelocity::predicted;
     std::ostringstream msg;
     msg << "option " << (direct ? "--time-step" : "--time-step-ratio") << ": the time step " << timeStep_
         << " s exceeds the stability limit " << stable << " s of the smallest particles (ratio "
-        << stable / shortest << " of the shortest collision time " << shortest
-        << " s); choose a smaller step, or --force to run anyway";
+        << stable / shortest << " of the shortest collision time " << shortest << " s"
+        << (predicted ? ", with --dashpot-velocity predicted" : "")
+        << "); choose a smaller step, or --force to run anyway";
     throw OptionError(msg.str());
   }
 }

@@ -61,6 +61,8 @@ dpm_add_unit_test(WallTests WallTests.cpp)
 dpm_add_unit_test(DrumWallTests DrumWallTests.cpp)
 dpm_add_unit_test(DrumSurfaceTests DrumSurfaceTests.cpp)
 target_link_libraries(DrumSurfaceTests PRIVATE dpm_analysis_drum)
+dpm_add_unit_test(DrumAvalancheTests DrumAvalancheTests.cpp)
+target_link_libraries(DrumAvalancheTests PRIVATE dpm_analysis_drum)
 # The rotating drum (docs/rotating-drum.md): a tiny drum (about 190 particles of D50 = 100 um,
 # 150 rpm, a few seconds) against its reference; bad options refused; 1 and 2 threads
 # bit-identical; friction raises the dynamic angle (about 1 CPU minute). The speed check
@@ -182,6 +184,8 @@ endforeach()
 add_test(NAME badinput.RefusedWithMessages
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py ${PROJECT_BINARY_DIR}/Drivers
                  ${CMAKE_CURRENT_BINARY_DIR}/badinput)
+# Drivers/Benchmarks/RestitutionAccuracy.py on a short sweep (the restitution with either dashpot velocity).
+add_test(NAME benchmark.RestitutionAccuracyQuick COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restitution_accuracy_test.py ${PROJECT_SOURCE_DIR}/Drivers/Benchmarks/RestitutionAccuracy.py ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/benchmark/restitution_accuracy)
 add_test(NAME benchmark.AccuracyCostTiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/accuracy_cost_test.py ${PROJECT_SOURCE_DIR}/Drivers/Benchmarks/AccuracyCost.py $<TARGET_FILE:BladeSpreading> ${CMAKE_CURRENT_BINARY_DIR}/benchmark/accuracy_cost)
 
 # The dissipated energy split by cause (normal dashpot, sliding, rolling) against closed forms.
@@ -206,6 +210,13 @@ add_test(NAME restart.PouringOntoPlateKilledAndResumed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
                  ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlate --width 0.3e-3 --powder-volume 0.02e-9
                  --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03)
+# The same with --dashpot-velocity predicted (the predicted velocities follow from the restart's
+# velocities and forces; particles are added during the run).
+add_test(NAME restart.PouringOntoPlatePredictedDashpotsKilledAndResumed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_restart.sh $<TARGET_FILE:PouringOntoPlate>
+                 ${CMAKE_CURRENT_BINARY_DIR}/restart/PouringOntoPlatePredicted --width 0.3e-3 --powder-volume 0.02e-9
+                 --pour-rate 1.5e-9 --pour-height 0.3e-3 --mu-s 0.5 --mu-r 0.1 --surface-energy 1e-4 --time-max 0.03
+                 --dashpot-velocity predicted)
 # The same with Hertz-Mindlin, constant-torque rolling and the simplified JKR (the history of every
 # slot model through rebuilds, reorders and restarts).
 set(DPM_POURING_HERTZ --normal hertz --youngs-modulus 1.4e6 --poisson-ratio 0.34 --restitution 0.4

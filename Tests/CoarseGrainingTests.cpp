@@ -242,7 +242,9 @@ TEST(CoarseGraining, PlanarDepthAverageKeepsTheVolumeCentredInTheDepthRange) {
     EXPECT_NEAR(integral(continuous, dA) * H / volume, 1.0, 3e-4);  // measured 1.2e-4 at h = w/8
     // the paper's formula loses the tail below z = 0 for the low particle only
     const auto paper = CoarseGraining(CgKernel{w, 3.0}, PeriodicBox{}).depthAveragedVolumeFraction(p, grid);
-    if (z < 30e-6) EXPECT_LT(integral(paper, dA) * H / volume, 0.8);
+    if (z < 30e-6) {
+      EXPECT_LT(integral(paper, dA) * H / volume, 0.8);
+    }
   }
   ParticleStore above;
   above.add(Vec3(0.137e-3, 0.211e-3, 110e-6), Vec3::Zero(), 20e-6, density, 0);

@@ -78,7 +78,7 @@ TEST(SlidingFriction, SaturatesAtCoulombLimitOfRepulsiveForce) {
   const PairParameters p = pairWith(0.3, 0, 0);
   const double dt = 1e-7, v = 1e-3, fn = 2.2 * 1e-7;
   ContactGeometry g = touching(Vec3::UnitZ(), 1e-7, 0.0, 1e-5);
-  g.contactVelocity = Vec3(v, 0, 5e-4);  // the normal part must be ignored
+  test::setSlip(g, Vec3(v, 0, 5e-4));  // the normal part must be ignored
   Vec3 spring = Vec3::Zero();
   ContactResponse first;
   respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, first);
@@ -115,7 +115,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   p.slidingDamping = 0.0;
   const double dt = 1e-7, v = 2e-3, fn = 2.2 * 1e-7, yield = 0.5 * fn;
   ContactGeometry g = touching(Vec3(0, 1, 1), 1e-7, 0.0, 1e-5);
-  g.contactVelocity = Vec3(v, 0, 0);
+  test::setSlip(g, Vec3(v, 0, 0));
   Vec3 spring = Vec3::Zero();
   ContactResponse r;
   for (int k = 0; k < 5000; ++k) {
@@ -129,7 +129,7 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   EXPECT_NEAR(-r.nonConservativeForce.dot(g.contactVelocity) * dt, yield * v * dt, 1e-12 * yield * v * dt);
   EXPECT_NEAR(p.slidingStiffness * spring.norm(), yield, 1e-12 * yield);
   // stopping: the spring alone holds exactly the yield force, and nothing is dissipated
-  g.contactVelocity.setZero();
+  test::setSlip(g, Vec3::Zero());
   r = ContactResponse();
   respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   const Vec3 ft = r.force - r.force.dot(g.normal) * g.normal;
@@ -137,11 +137,43 @@ TEST(SlidingFriction, TruncatedSpringAloneGivesExactlyTheYieldForce) {
   EXPECT_NEAR(ft.normalized().dot(Vec3(-1, 0, 0)), 1.0, 1e-12);
   EXPECT_NEAR(r.dissipated, 0.0, 1e-10 * yield * v * dt);
   // reversing: elastic unloading, the force drops by k_s v dt
-  g.contactVelocity = Vec3(-v, 0, 0);
+  test::setSlip(g, Vec3(-v, 0, 0));
   r = ContactResponse();
   respond<ContactLaw<LV, SF>>(p, g, dt, &spring, nullptr, r);
   EXPECT_NEAR((r.force - r.force.dot(g.normal) * g.normal).norm(), yield - p.slidingStiffness * v * dt,
               1e-12 * yield);
+}
+
+TEST(SlidingAndRollingFriction, SpringsStepWithTheirVelocityDashpotsSeeTheirs) {
+  // --dashpot-velocity predicted: the springs advance by dt times contactVelocity (relativeSpin),
+  // the dashpots see dashpotContactVelocity (dashpotSpin). Below the yield, one step from zero:
+  // f = -k v dt - eta v_d.
+  const PairParameters p = pairWith(0.5, 0.05, 0);
+  const double reff = 1e-5, dt = 1e-7;
+  const Vec3 n = Vec3(0, 0, 1), v(1e-4, 0, 0), vd(3e-4, -2e-4, 5e-4), w(0, 30, 0), wd(20, -10, 7);
+  ContactGeometry g = touching(n, 1e-7, 0.0, reff);
+  g.contactVelocity = v, g.dashpotContactVelocity = vd;
+  g.relativeSpin = w, g.dashpotSpin = wd;
+  Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
+  ContactResponse r;
+  respond<ContactLaw<LV, SF, RF>>(p, g, dt, &sliding, &rolling, r);
+  const Vec3 vdTangential = vd - n * n.dot(vd);
+  const Vec3 fs = -p.slidingStiffness * v * dt - p.slidingDamping * vdTangential;
+  EXPECT_NEAR((sliding - v * dt).norm(), 0.0, 1e-15 * v.norm() * dt);
+  EXPECT_NEAR((r.force - r.force.dot(n) * n - fs).norm(), 0.0, 1e-12 * fs.norm());
+  const double arm = 2.0 * reff;
+  const Vec3 fr = -p.rollingStiffness * arm * w.cross(n) * dt - p.rollingDamping * arm * wd.cross(n);
+  EXPECT_NEAR((rolling - arm * w.cross(n) * dt).norm(), 0.0, 1e-15 * arm * w.norm() * dt);
+  EXPECT_NEAR((r.rollingTorque - arm * n.cross(fr)).norm(), 0.0, 1e-12 * arm * fr.norm());
+  // at the yield Luding's rule keeps the force that of spring and dashpot: s = -(f + eta v_d)/k
+  PairParameters weak = p;
+  weak.slidingFriction = 1e-3;
+  sliding.setZero();
+  r = ContactResponse();
+  respond<ContactLaw<LV, SF>>(weak, g, dt, &sliding, nullptr, r);
+  const Vec3 ft = r.force - r.force.dot(n) * n;
+  EXPECT_NEAR(ft.norm(), 1e-3 * 2.2 * 1e-7, 1e-12 * 2.2e-10);
+  EXPECT_NEAR((-p.slidingStiffness * sliding - p.slidingDamping * vdTangential - ft).norm(), 0.0, 1e-12 * ft.norm());
 }
 
 TEST(RollingFriction, TorqueOpposesRelativeSpinAndSaturatesAtEffectiveDiameterArm) {
@@ -149,7 +181,7 @@ TEST(RollingFriction, TorqueOpposesRelativeSpinAndSaturatesAtEffectiveDiameterAr
   const double reff = 1e-5, dt = 1e-7, fn = 2.2 * 1e-7;
   const Vec3 n = Vec3(1, 2, 3).normalized();
   ContactGeometry g = touching(n, 1e-7, 0.0, reff);
-  g.relativeSpin = Vec3(30, -10, 20) + 500.0 * n;  // the twist about n must give no rolling torque
+  test::setSpin(g, Vec3(30, -10, 20) + 500.0 * n);  // the twist about n must give no rolling torque
   const Vec3 rollingSpin = g.relativeSpin - g.relativeSpin.dot(n) * n;
   Vec3 spring = Vec3::Zero();
   ContactResponse r;
@@ -216,8 +248,8 @@ TEST(ReversibleAdhesion, FrictionYieldUsesRepulsivePartAndRangeReleasesSprings) 
   const double reff = 1e-5, dt = 1e-7, fmax = RA::maximumForce(p, reff), range = RA::range(p, reff);
   using Law = ContactLaw<LV, SF, RF, RA>;
   ContactGeometry g = touching(Vec3::UnitZ(), 1e-8, 1e-3, reff);
-  g.contactVelocity = Vec3(0, 0.01, 0);
-  g.relativeSpin = Vec3(100, 0, 0);
+  test::setSlip(g, Vec3(0, 0.01, 0));
+  test::setSpin(g, Vec3(100, 0, 0));
   Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
   ContactResponse r;
   for (int k = 0; k < 20000; ++k) {
@@ -249,8 +281,8 @@ TEST(ReversibleAdhesion, FrozenSpringsWaitInTheRangeAndActAgainOnContact) {
   const double reff = 1e-5, dt = 1e-7, range = RA::range(p, reff);
   using Law = ContactLaw<LV, SF, RF, RA>;
   ContactGeometry g = touching(Vec3::UnitZ(), 1e-8, 0.0, reff);
-  g.contactVelocity = Vec3(0, 0.01, 0);
-  g.relativeSpin = Vec3(100, 0, 0);
+  test::setSlip(g, Vec3(0, 0.01, 0));
+  test::setSpin(g, Vec3(100, 0, 0));
   Vec3 sliding = Vec3::Zero(), rolling = Vec3::Zero();
   for (int k = 0; k < 30; ++k) {  // below the yield: both springs stretched
     ContactResponse r;
@@ -263,8 +295,8 @@ TEST(ReversibleAdhesion, FrozenSpringsWaitInTheRangeAndActAgainOnContact) {
   ContactGeometry away = g;
   for (double s : {0.1, 0.5, 0.9, 0.3}) {
     away.overlap = -s * range;
-    away.contactVelocity = Vec3(0.02, -0.03, 0.01) * s;
-    away.relativeSpin = Vec3(-300, 50, 20);
+    test::setSlip(away, Vec3(0.02, -0.03, 0.01) * s);
+    test::setSpin(away, Vec3(-300, 50, 20));
     ContactResponse r;
     respond<Law>(p, away, dt, &sliding, &rolling, r, AdhesionRangeSprings::freeze);
     EXPECT_TRUE((sliding.array() == slidingBefore.array()).all() && (rolling.array() == rollingBefore.array()).all());
@@ -403,6 +435,33 @@ TEST(SpeciesParameters, StableTimeStepMatchesIteratedKickDriftKick) {
     EXPECT_NEAR(limit, 2.0 * (std::sqrt(g * g + w0 * w0) - g) / (w0 * w0), 1e-15 * limit);
     EXPECT_LT(kickDriftKickAmplitude(w0, g, 0.99 * limit, 4000), 20.0) << "g/w0 = " << ratio;
     EXPECT_GT(kickDriftKickAmplitude(w0, g, 1.01 * limit, 4000), 1e6) << "g/w0 = " << ratio;
+  }
+}
+
+// The same with --dashpot-velocity predicted: the force sees u' + dt/2 a, a the last step's force
+// per mass (kick-drift-kick written out: u_h = u + dt/2 a, x += dt u_h, a = -w0^2 x - 2 g (u_h +
+// dt/2 a), u = u_h + dt/2 a).
+double predictedKickDriftKickAmplitude(double w0, double g, double dt, int steps) {
+  double x = 1.0, u = 0.0, a = -w0 * w0 * x, largest = 0.0;
+  for (int k = 0; k < steps; ++k) {
+    const double half = u + 0.5 * dt * a;
+    x += dt * half;
+    a = -w0 * w0 * x - 2.0 * g * (half + 0.5 * dt * a);
+    u = half + 0.5 * dt * a;
+    if (k >= steps / 2) largest = std::max(largest, std::hypot(x, u / w0));
+  }
+  return largest;
+}
+
+TEST(SpeciesParameters, PredictedDashpotsStableTimeStepMatchesTheIteratedScheme) {
+  const double k = 2.2, m = 1.5e-10, w0 = std::sqrt(k / m);
+  for (double ratio : {0.0, 0.05, 0.2, 0.5, 1.0, 3.0}) {
+    const double g = ratio * w0;
+    const double limit = oscillator(k, 2.0 * m * g, m, DashpotVelocity::predicted).stableTimeStep;
+    EXPECT_NEAR(limit, 2.0 * (std::sqrt(4.0 * g * g + w0 * w0) - 2.0 * g) / (w0 * w0), 1e-15 * limit);
+    EXPECT_LE(limit, oscillator(k, 2.0 * m * g, m).stableTimeStep);
+    EXPECT_LT(predictedKickDriftKickAmplitude(w0, g, 0.99 * limit, 4000), 20.0) << "g/w0 = " << ratio;
+    EXPECT_GT(predictedKickDriftKickAmplitude(w0, g, 1.01 * limit, 4000), 1e6) << "g/w0 = " << ratio;
   }
 }
 

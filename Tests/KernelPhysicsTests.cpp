@@ -6,6 +6,8 @@
 #include <cmath>
 #include <iostream>
 
+#include "Species/HertzCollision.h"
+#include "Species/PairParameters.h"
 #include "Tests/TestScene.h"
 
 namespace dpm {
@@ -23,14 +25,17 @@ struct Collision {
 
 // Restitution of a head-on collision at speed v through the Kernel's scheme written out for the
 // overlap d of a pair of effective mass m: kick-drift-kick, the force -(k d + eta u) evaluated
-// after the drift with the half-step rate u, and acting while d > 0.
-double kickDriftKickRestitution(double k, double eta, double m, double v, double dt, double gap) {
+// after the drift with the half-step rate u (--dashpot-velocity predicted: u + dt/2 f_old/m), and
+// acting while d > 0.
+double kickDriftKickRestitution(double k, double eta, double m, double v, double dt, double gap,
+                                bool predicted = false) {
   double d = -gap, u = v, f = 0.0;
   bool touched = false;
   for (int n = 0; n < 1000000; ++n) {
     u += 0.5 * dt * f / m;
     d += dt * u;
-    f = d > 0.0 ? -(k * d + eta * u) : 0.0;
+    const double seen = predicted ? u + 0.5 * dt * f / m : u;
+    f = d > 0.0 ? -(k * d + eta * seen) : 0.0;
     u += 0.5 * dt * f / m;
     if (d > 0.0) touched = true;
     else if (touched) break;
@@ -41,7 +46,8 @@ double kickDriftKickRestitution(double k, double eta, double m, double v, double
 // Head-on collision at 0.1 m/s of a sphere of radius 20 um with a sphere of 14 um at rest (or with
 // the wall z = 0), no gravity; the species gives the pair collision time tc and restitution e, and
 // the time step is `ratio` tc. `phase` (0..1) sets where in a step the contact begins.
-Collision collide(bool wall, double e, double ratio, double phase, const std::string& name) {
+Collision collide(bool wall, double e, double ratio, double phase, const std::string& name,
+                  const std::string& dashpots = "half-step") {
   const double r1 = 20e-6, r2 = 14e-6, speed = 0.1, tc = 2e-5;
   const double mEff = wall ? mass(r1) : mass(r1) * mass(r2) / (mass(r1) + mass(r2));
   const double dt = ratio * tc, gap = (10.0 + phase) * speed * dt;  // the gap closes in 10 + phase steps
@@ -69,23 +75,65 @@ Collision collide(bool wall, double e, double ratio, double phase, const std::st
   };
   s.after = [&](Scene& sc) { watch.observe(sc.time(), overlap(sc)); };
   s.proceed = [&](Scene&) { return !watch.over(); };  // no force acts once the overlap is <= 0
-  s.run(name, 10 * tc, {"--time-step", test::number(dt)});
+  s.run(name, 10 * tc, {"--time-step", test::number(dt), "--dashpot-velocity", dashpots});
   return {relative(s) / speed / e, watch.duration() / tc,
-          kickDriftKickRestitution(sp.normalStiffness, sp.normalDamping, mEff, speed, dt, gap)};
+          kickDriftKickRestitution(sp.normalStiffness, sp.normalDamping, mEff, speed, dt, gap,
+                                   dashpots == "predicted")};
 }
 
 TEST(KernelPhysics, CollisionFollowsTheKickDriftKickSchemeExactly) {
   // The Kernel reproduces its documented scheme (written out in 1D above) to rounding, for a pair
-  // and for the wall, including the contact's start and end inside a step: tolerance 1e-9.
-  double worst = 0.0;
+  // and for the wall, including the contact's start and end inside a step, with either dashpot
+  // velocity: tolerance 1e-9.
+  for (const std::string dashpots : {"half-step", "predicted"}) {
+    double worst = 0.0;
+    for (bool wall : {false, true})
+      for (double e : {0.2, 0.5, 0.9})
+        for (double phase : {0.1, 0.8}) {
+          const Collision c = collide(wall, e, 0.02, phase, "scheme", dashpots);
+          worst = std::max(worst, std::abs(c.restitution * e / c.mapRestitution - 1.0));
+          EXPECT_NEAR(c.restitution * e, c.mapRestitution, 1e-9 * e)
+              << (wall ? "wall" : "pair") << " e = " << e << ", " << dashpots;
+        }
+    std::cout << "Kernel against the 1D scheme (" << dashpots << "): largest relative difference of e " << worst
+              << "\n";
+  }
+}
+
+// The mean over `phases` phases of the contact's start within a step of e_sim/e - 1.
+double meanRestitutionError(bool wall, double e, double ratio, const std::string& dashpots, int phases = 16) {
+  double sum = 0.0;
+  for (int k = 0; k < phases; ++k) sum += collide(wall, e, ratio, (k + 0.5) / phases, "order", dashpots).restitution - 1.0;
+  return sum / phases;
+}
+
+TEST(KernelPhysics, PredictedDashpotsMakeTheRestitutionSecondOrder) {
+  // The restitution error averaged over 16 phases of the contact's start within a step (a single
+  // collision keeps an error of first order from the dashpot force's jump to 0 at the end of the
+  // contact, of either sign with the phase: see the test below). From t_c/50 to t_c/200 the mean
+  // error must fall at least 9-fold with --dashpot-velocity predicted (second order: 16; measured
+  // 54 for e = 0.2, 16 for e = 0.9), while the default half-step dashpots fall about 4-fold (first
+  // order; measured 4.1 and 4.7): below 6-fold, so that the test tells the two apart. From t_c/20
+  // to t_c/50 (second order: 6.25, first: 2.5) at least 4-fold with predicted dashpots (measured
+  // 5.4 and 6.1).
   for (bool wall : {false, true})
-    for (double e : {0.2, 0.5, 0.9})
-      for (double phase : {0.1, 0.8}) {
-        const Collision c = collide(wall, e, 0.02, phase, "scheme");
-        worst = std::max(worst, std::abs(c.restitution * e / c.mapRestitution - 1.0));
-        EXPECT_NEAR(c.restitution * e, c.mapRestitution, 1e-9 * e) << (wall ? "wall" : "pair") << " e = " << e;
+    for (double e : {0.2, 0.9}) {
+      const std::string label = std::string(wall ? "wall" : "pair") + " e = " + test::number(e);
+      double predicted[3], halfStep[3];
+      const double ratios[3] = {0.05, 0.02, 0.005};
+      for (int k = 0; k < 3; ++k) {
+        predicted[k] = meanRestitutionError(wall, e, ratios[k], "predicted");
+        halfStep[k] = meanRestitutionError(wall, e, ratios[k], "half-step");
       }
-  std::cout << "Kernel against the 1D scheme: largest relative difference of e " << worst << "\n";
+      std::cout << label << ": mean relative error of e at t_c/20, /50, /200: predicted " << predicted[0] << ", "
+                << predicted[1] << ", " << predicted[2] << " (ratios " << predicted[0] / predicted[1] << ", "
+                << predicted[1] / predicted[2] << "); half-step " << halfStep[0] << ", " << halfStep[1] << ", "
+                << halfStep[2] << " (ratios " << halfStep[0] / halfStep[1] << ", " << halfStep[1] / halfStep[2]
+                << ")\n";
+      EXPECT_GT(std::abs(predicted[1] / predicted[2]), 9.0) << label;
+      EXPECT_GT(std::abs(predicted[0] / predicted[1]), 4.0) << label;
+      EXPECT_LT(std::abs(halfStep[1] / halfStep[2]), 6.0) << label;
+    }
 }
 
 TEST(KernelPhysics, RestitutionAndContactDurationMatchClosedForm) {
@@ -119,6 +167,61 @@ TEST(KernelPhysics, RestitutionAndContactDurationMatchClosedForm) {
         EXPECT_LT(worstE[0], 5e-3) << label;
       }
     }
+}
+
+// Head-on Hertz collision of two equal spheres (R = 20 um, E = 1e7 Pa, nu = 0.3) at 0.1 m/s, the
+// dashpot made for restitution e: e_sim / e_Hertz - 1, with e_Hertz the damped Hertz contact's
+// restitution (hertzRestitution), at dt = ratio t_c (t_c: the undamped Hertz contact time) and
+// with the contact's start at `phase` within a step.
+double hertzRestitutionError(double e, double ratio, double phase, const std::string& dashpots) {
+  const double r = 20e-6, speed = 0.1;
+  SpeciesParameters sp;
+  sp.density = test::density;
+  sp.youngsModulus = 1e7;
+  sp.poissonRatio = 0.3;
+  sp.restitution = e;
+  const PairParameters pair = PairParameters::from(sp);
+  const double tc = hertzContactTime(pair.effectiveModulus, 0.5 * r, 0.5 * mass(r), speed), dt = ratio * tc;
+  const double gap = (10.0 + phase) * speed * dt;
+  Scene s;
+  test::ContactWatch watch;
+  s.setup = [&](Scene& sc) {
+    sc.species().add(sp);
+    sc.setGravity(Vec3::Zero());
+    sc.particles().add(Vec3::Zero(), Vec3::Zero(), r, test::density, 0);
+    sc.particles().add(Vec3(0, 0, 2 * r + gap), Vec3(0, 0, -speed), r, test::density, 0);
+  };
+  s.after = [&](Scene& sc) {
+    const ParticleStore& p = sc.particles();
+    watch.observe(sc.time(), 2 * r - (p.position[1] - p.position[0]).norm());
+  };
+  s.proceed = [&](Scene&) { return !watch.over(); };
+  s.run("hertz_order", 10 * tc,
+        {"--normal", "hertz", "--impact-speed", "0.1", "--time-step", test::number(dt), "--dashpot-velocity", dashpots});
+  const ParticleStore& p = s.particles();
+  return (p.velocity[1].z() - p.velocity[0].z()) / speed / hertzRestitution(pair.hertzDampingFactor) - 1.0;
+}
+
+TEST(KernelPhysics, PredictedDashpotsShrinkTheHertzRestitutionBias) {
+  // The Hertz dashpot (Tsuji's form) with either dashpot velocity, e = 0.2, the error of e averaged
+  // over 16 starts at t_c/50 and t_c/200 (measured: half-step -2.2e-2 and -5.4e-3, first order;
+  // predicted -2.0e-3 and -2.5e-4, an order of about 1.5, not 2: the Tsuji dashpot grows as
+  // delta^1/4 d(delta)/dt, which is not smooth where the contact begins and ends). With predicted
+  // dashpots the mean error must be below a sixth of the default's at t_c/50 and a tenth at
+  // t_c/200, and fall more than 4-fold (first order) between them.
+  double predicted[2] = {0, 0}, halfStep[2] = {0, 0};
+  const double ratios[2] = {0.02, 0.005};
+  for (int k = 0; k < 2; ++k)
+    for (int phase = 0; phase < 16; ++phase) {
+      predicted[k] += hertzRestitutionError(0.2, ratios[k], (phase + 0.5) / 16, "predicted") / 16;
+      halfStep[k] += hertzRestitutionError(0.2, ratios[k], (phase + 0.5) / 16, "half-step") / 16;
+    }
+  std::cout << "Hertz e = 0.2: mean relative error of e at t_c/50, /200: predicted " << predicted[0] << ", "
+            << predicted[1] << " (ratio " << predicted[0] / predicted[1] << "); half-step " << halfStep[0] << ", "
+            << halfStep[1] << " (ratio " << halfStep[0] / halfStep[1] << ")\n";
+  EXPECT_LT(std::abs(predicted[0]), std::abs(halfStep[0]) / 6.0);
+  EXPECT_LT(std::abs(predicted[1]), std::abs(halfStep[1]) / 10.0);
+  EXPECT_GT(std::abs(predicted[0] / predicted[1]), 5.0);
 }
 
 // A sphere (R = 20 um) at rest on a plane inclined by theta, mu_s = 0.2 (tan theta_c = 3.5 mu_s =

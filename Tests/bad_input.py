@@ -26,12 +26,22 @@ def expect_refusal(binary, out, args, *needles):
     print(f"ok  {' '.join(args[-2:]) if args else ''}: {message}")
 
 
+def expect_help_ranges(binary, *ranges):
+    """--help states the range that a refusal would name, for each option given."""
+    proc = subprocess.run([binary, "--help"], capture_output=True, text=True, check=True)
+    text = " ".join(proc.stdout.split())  # Boost wraps the help text at any space
+    for allowed in ranges:
+        assert f"allowed: {allowed}" in text, f"{binary} --help does not state 'allowed: {allowed}'"
+    print(f"ok  {os.path.basename(binary)} --help states the ranges")
+
+
 def main():
     bin_dir, out_dir = sys.argv[1:3]
     blade = os.path.join(bin_dir, "Spreading/BladeSpreading")
     roller = os.path.join(bin_dir, "Spreading/RollerSpreading")
     os.makedirs(out_dir, exist_ok=True)
     out = os.path.join(out_dir, "refused")
+    expect_help_ranges(blade, "0 <= mu-s <= 10", "0 < time-step-ratio <= 1", "1 <= threads <= 256")
     expect_refusal(blade, out, ["--mu-s", "-0.1"], "--mu-s", "0 <= mu-s <= 10")
     expect_refusal(blade, out, ["--mu-r", "-1"], "--mu-r", "0 <= mu-r")
     # the powder's friction against the tool and the substrate: the same range as --mu-s, --mu-r
@@ -70,6 +80,12 @@ def main():
     expect_refusal(wall, out, ["--normal", "hertz", "--youngs-modulus", "1e9", "--restitution", "0.5",
                                "--surface-energy", "1e-3"], "--surface-energy", "--normal hertz")
     expect_refusal(wall, out, ["--cohesion-energy-density", "1e4"], "--cohesion-energy-density", "--normal hertz")
+    # the dashpots' velocity (Kernel/Simulation.cpp, docs/architecture.md#the-time-step)
+    expect_refusal(blade, out, ["--dashpot-velocity", "full-step"], "--dashpot-velocity", "half-step, predicted")
+    expect_refusal(wall, out, ["--dashpot-velocity", ""], "--dashpot-velocity", "half-step, predicted")
+    # predicted dashpots have a smaller stable step: t_c/10 is within the default's limit, not theirs
+    expect_refusal(blade, out, ["--dashpot-velocity", "predicted", "--time-step-ratio", "0.1"], "--time-step-ratio",
+                   "exceeds the stability limit", "with --dashpot-velocity predicted")
     expect_refusal(wall, out, ["--poisson-ratio", "0.5"], "--poisson-ratio", "< 0.5")
     expect_refusal(blade, out, ["--gap", "0"], "--gap", "0 < gap")
     expect_refusal(blade, out, ["--gap", "-1e-4"], "--gap", "0 < gap")
@@ -150,6 +166,8 @@ def main():
     expect_refusal(roller, out, TINY + ["--restart", damaged], "--restart", "damaged")
     expect_refusal(roller, out, TINY + ["--mu-s", "0.3", "--restart", restart], "--restart", "--mu-s")
     expect_refusal(roller, out, TINY + ["--tool-mu-s", "0.3", "--restart", restart], "--restart", "--tool-mu-s")
+    expect_refusal(roller, out, TINY + ["--dashpot-velocity", "predicted", "--restart", restart], "--restart",
+                   "--dashpot-velocity half-step")
     # the calibration drivers: their own options, and the powder options they share with spreading
     heap = os.path.join(bin_dir, "Calibration/AngleOfRepose")
     cup = os.path.join(bin_dir, "Calibration/ApparentDensity")
