@@ -131,6 +131,8 @@ add_test(NAME restart.MultiLayerSpreadingBetweenLayers
                  $<TARGET_FILE:MultiLayerSpreading> $<TARGET_FILE:RollerSpreading>
                  ${CMAKE_CURRENT_BINARY_DIR}/multilayer/restart ${DPM_MULTILAYER_TINY} --bond-number 4
                  --tool roller --layers 2)
+# its hang guard may wait longer than the suite's default timeout on a loaded machine
+set_tests_properties(restart.MultiLayerSpreadingBetweenLayers PROPERTIES TIMEOUT 1800)
 
 # Killed with SIGKILL after a restart file and resumed: ends bit-identical to the run never stopped
 # (with cohesion and the springs frozen in the adhesion range: they are carried through the restart).

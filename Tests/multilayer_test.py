@@ -139,8 +139,10 @@ def restart(multi, single, out, options):
     straight, killed = os.path.join(out, "straight"), os.path.join(out, "killed")
     started = time.time()
     run([multi, "--threads", "1", "--out", straight] + common)
-    # layer 1 comes before the end of the straight run: twice its time allows for a busier machine
-    wait = max(300.0, 2.0 * (time.time() - started))
+    # layer 1 comes before the end of the straight run; on a loaded machine a run on 2 threads can
+    # be many times slower than one on 1 thread (each step waits for the thread descheduled last),
+    # so this guard against a hang is generous
+    wait = 300.0 + 6.0 * (time.time() - started)
     proc = subprocess.Popen([multi, "--threads", "2", "--out", killed] + common, stdout=subprocess.DEVNULL)
     deadline = time.time() + wait
     while not layer_one_in_checkpoint(killed):
