@@ -27,7 +27,6 @@ Example:
   Drivers/Benchmarks/RestitutionAccuracy.py --out out/accuracy/restitution
 """
 import argparse
-import hashlib
 import json
 import math
 import os
@@ -37,6 +36,7 @@ import subprocess
 import sys
 import time
 
+from AccuracyCost import sha256_of  # the same record of which drivers ran
 from accuracy_tables import markdown_table, plain_table
 
 NAME = "RestitutionAccuracy"
@@ -103,14 +103,6 @@ def parse_command_line(argv):
     if args.ratios != sorted(args.ratios, reverse=True):
         parser.error("argument --ratios: give them coarse to fine (decreasing)")
     return args
-
-
-def sha256_of(path):
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
 
 
 def restitution(driver, run_dir, options):
