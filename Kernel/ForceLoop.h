@@ -274,25 +274,35 @@ void scalarPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typ
 }
 }  // namespace detail
 
+// Calls run with the range-spring convention as a compile-time constant
+// (std::integral_constant<AdhesionRangeSprings, ...>); only laws with a range and springs compile
+// the two ways, the others always run `drop`.
+template <class Law, class Run>
+void withRangeSprings(AdhesionRangeSprings rangeSprings, Run&& run) {
+  using Freeze = std::integral_constant<AdhesionRangeSprings, AdhesionRangeSprings::freeze>;
+  using Drop = std::integral_constant<AdhesionRangeSprings, AdhesionRangeSprings::drop>;
+  if constexpr (Law::hasRange && Law::hasHistory)
+    if (rangeSprings == AdhesionRangeSprings::freeze) return run(Freeze{});
+  (void)rangeSprings;
+  run(Drop{});
+}
+
 template <class Law, DashpotVelocity Dashpots = DashpotVelocity::halfStep>
 void addPairForces(ParticleStore& p, const NeighbourList& nl, std::vector<typename Law::History>& history,
                    const SpeciesTable& table, const PeriodicBox& box, double dt, AdhesionRangeSprings rangeSprings,
                    Dissipation& dissipation, ForceTally& tally, PairPassScratch& scratch, ThreadPool& pool) {
-  constexpr auto drop = AdhesionRangeSprings::drop, freeze = AdhesionRangeSprings::freeze;
 #if DPM_HAS_AVX2
   if constexpr (linearFamily<Law>)
     if (vectorPath() == VectorPath::avx2)
       return addLinearPairForcesAvx2<Law::sliding, Law::rolling, Law::adhesion,
                                      std::is_same_v<typename Law::CohesionModel, ReversibleAdhesionPerSpecies>>(
-          p, nl, pairSprings<Law>(history), table, box, dt, rangeSprings == freeze,
+          p, nl, pairSprings<Law>(history), table, box, dt, rangeSprings == AdhesionRangeSprings::freeze,
           Dashpots == DashpotVelocity::predicted, dissipation, tally, scratch, pool);
 #endif
-  if constexpr (Law::hasRange && Law::hasHistory)
-    if (rangeSprings == freeze)
-      return detail::scalarPairForces<Law, freeze, Dashpots>(p, nl, history, table, box, dt, dissipation, tally,
-                                                             scratch, pool);
-  (void)rangeSprings;
-  detail::scalarPairForces<Law, drop, Dashpots>(p, nl, history, table, box, dt, dissipation, tally, scratch, pool);
+  withRangeSprings<Law>(rangeSprings, [&](auto springs) {
+    detail::scalarPairForces<Law, decltype(springs)::value, Dashpots>(p, nl, history, table, box, dt, dissipation,
+                                                                      tally, scratch, pool);
+  });
 }
 
 // Largest interaction range against a wall of species `wallSpecies` of a particle of any species
@@ -396,13 +406,10 @@ void addWallForces(ParticleStore& p, const Wall& wall, std::uint32_t wallIndex,
                    WallContacts<typename Law::History>& wc, const SpeciesTable& table, double dt,
                    double largestRadius, AdhesionRangeSprings rangeSprings, Dissipation& dissipation,
                    ForceTally& tally, ThreadPool& pool) {
-  constexpr auto drop = AdhesionRangeSprings::drop, freeze = AdhesionRangeSprings::freeze;
-  if constexpr (Law::hasRange && Law::hasHistory)
-    if (rangeSprings == freeze)
-      return detail::wallForces<Law, freeze, Dashpots>(p, wall, wallIndex, wc, table, dt, largestRadius, dissipation,
-                                                       tally, pool);
-  (void)rangeSprings;
-  detail::wallForces<Law, drop, Dashpots>(p, wall, wallIndex, wc, table, dt, largestRadius, dissipation, tally, pool);
+  withRangeSprings<Law>(rangeSprings, [&](auto springs) {
+    detail::wallForces<Law, decltype(springs)::value, Dashpots>(p, wall, wallIndex, wc, table, dt, largestRadius,
+                                                                dissipation, tally, pool);
+  });
 }
 
 // Energy stored in all contacts now: normal springs, cohesion potentials, tangential springs.
