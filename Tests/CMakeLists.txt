@@ -275,6 +275,11 @@ add_test(NAME calibration.AngleOfReposeRisesWithFriction
 add_test(NAME calibration.HausnerLevels
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hausner_levels_test.py
                  ${PROJECT_SOURCE_DIR}/Drivers/Calibration/hausner_levels.py ${CMAKE_CURRENT_BINARY_DIR}/calibration/hausner-levels)
+# Drivers/Calibration/hausner_cup.ini (the deep cup of the Hausner table): every line read by the
+# driver, the command line winning over it, the cup at least 30 D50 deep.
+add_test(NAME calibration.HausnerCupConfig
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hausner_cup_config_test.py $<TARGET_FILE:ApparentDensity>
+                 ${PROJECT_SOURCE_DIR}/Drivers/Calibration/hausner_cup.ini ${CMAKE_CURRENT_BINARY_DIR}/calibration/hausner-cup)
 # ApparentDensity on a tiny cup (0.35 x 0.17 mm, 0.32 mm deep, Bo 4, 3 taps; about 7 s of CPU): the
 # stored reference, and killed after a restart file and resumed (the blade's and the taps' motion
 # are set again from the driver's state): bit-identical to the run never stopped.
