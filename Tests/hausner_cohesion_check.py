@@ -8,7 +8,6 @@ tap-to-tap scatter; no powder lost from the cup. With --reuse, finished run fold
 
 usage: hausner_cohesion_check.py [--reuse] DRIVER CONFIG OUT_DIR"""
 import argparse
-import json
 import os
 import subprocess
 import sys
@@ -19,9 +18,9 @@ import hausner_levels  # noqa: E402
 
 def finished(folder):
     try:
-        with open(os.path.join(folder, "summary.json")) as f:
-            return json.load(f).get("phases_completed", False)
-    except (OSError, ValueError):
+        hausner_levels.load(folder)  # refuses a folder without a finished run
+        return True
+    except ValueError:
         return False
 
 
