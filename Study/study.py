@@ -6,6 +6,8 @@ locally with N worker processes or on a SLURM cluster as a job array, and collec
   Study --preset paper --dry-run                    print the case table of the paper's Table 2
   Study STUDY.ini --scheduler slurm [--wait]        one array task per case
   Study collect STUDY.ini | --out DIR               results.csv, results.h5 and figures/
+  Study archive STUDY.ini | --out DIR --to FILE     the finished cases' results into one JSON file, which
+                                                    --from-archive FILE (on a run or collect) puts back
   Study --run-case I --cases DIR/study.json         run case I alone (what a worker or array task does)
   Study calibrate --driver D --vary OPTION --range LO:HI --target KEY=VALUE --tolerance T [--seeds N]
                                                     find the value of OPTION that gives KEY = VALUE
@@ -37,8 +39,8 @@ class Parser(argparse.ArgumentParser):
         raise StudyError(message)
 
 
-def make_parser(collect):
-    p = Parser(prog="Study collect" if collect else "Study", description=__doc__,
+def make_parser(collect, command="collect"):
+    p = Parser(prog=f"Study {command}" if collect else "Study", description=__doc__,
                epilog="The study file (INI):\n" + study_file.__doc__.split("\n", 2)[2],
                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", nargs="?", help="the study file (INI: [study], [fixed], [factors], [cases])")
@@ -49,6 +51,13 @@ def make_parser(collect):
                    help="override or add a fixed option of every case (repeatable)")
     p.add_argument("--select", action="append", default=[], metavar="'F=V[|V..] ..'",
                    help="only cases matching all conditions of one --select (repeatable: or-ed)")
+    if command == "archive":
+        p.add_argument("--to", required=True, metavar="FILE",
+                       help="the archive to write (JSON; the folder's finished cases are added to it)")
+        return p
+    p.add_argument("--from-archive", metavar="FILE",
+                   help="first put the cases of this archive (Study archive) into the study folder, where "
+                   "they are not finished there: they are skipped and collected as finished")
     if collect:
         return p
     p.add_argument("--dry-run", action="store_true", help="print the case table and the count; run nothing")
@@ -236,6 +245,9 @@ def run(args):
         print(f"Study: error: SLURM job {job} of this study still runs (squeue -j {job}); wait for it or "
               f"scancel it", file=sys.stderr)
         return 1
+    if args.from_archive:
+        import archive
+        archive.restore(study_json, args.from_archive)
     check_changed(study_json, args.replace)
     case_runner.write_json(os.path.join(study_json["out"], "study.json"), study_json)
     return run_slurm(args, study_json) if args.scheduler == "slurm" else run_local(args, study_json)
@@ -277,14 +289,22 @@ def main(argv):
         import calibrate
         return calibrate.main(argv[1:])
     try:
-        if argv[:1] == ["collect"]:
-            args = make_parser(collect=True).parse_args(argv[1:])
+        if argv[:1] in (["collect"], ["archive"]):
+            args = make_parser(collect=True, command=argv[0]).parse_args(argv[1:])
             if args.study or args.preset:
                 study_json = expand(args, check=False)  # collecting runs nothing: no driver checks
             elif args.out and os.path.isfile(os.path.join(args.out, "study.json")):
                 study_json = read_study_json(os.path.join(args.out, "study.json"), "collect")
             else:
-                raise StudyError("collect: give the study file (or --preset) or --out DIR of a study that ran")
+                raise StudyError(f"{argv[0]}: give the study file (or --preset) or --out DIR of a study that ran")
+            import archive
+            if argv[0] == "archive":
+                added, total = archive.write(study_json, args.to)
+                print(f"study: {added} finished case(s) of {study_json['out']} archived; {args.to} holds {total}")
+                return 0
+            if args.from_archive:
+                os.makedirs(study_json["out"], exist_ok=True)
+                archive.restore(study_json, args.from_archive)
             import collect
             collect.collect(study_json)
             return 0
