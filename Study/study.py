@@ -54,6 +54,9 @@ def make_parser(collect, command="collect"):
     if command == "archive":
         p.add_argument("--to", required=True, metavar="FILE",
                        help="the archive to write (JSON; the folder's finished cases are added to it)")
+        p.add_argument("--with-restarts", action="store_true",
+                       help="also the stopped cases' restart files, into FILE-restarts/ (megabytes each), so "
+                       "that they resume from the archive")
         return p
     p.add_argument("--from-archive", metavar="FILE",
                    help="first put the cases of this archive (Study archive) into the study folder, where "
@@ -299,8 +302,10 @@ def main(argv):
                 raise StudyError(f"{argv[0]}: give the study file (or --preset) or --out DIR of a study that ran")
             import archive
             if argv[0] == "archive":
-                added, total = archive.write(study_json, args.to)
-                print(f"study: {added} finished case(s) of {study_json['out']} archived; {args.to} holds {total}")
+                finished, stopped, total = archive.write(study_json, args.to, args.with_restarts)
+                print(f"study: {finished} finished case(s) of {study_json['out']} archived"
+                      + (f", {stopped} stopped one(s) with their restart files" if args.with_restarts else "")
+                      + f"; {args.to} holds {total}")
                 return 0
             if args.from_archive:
                 os.makedirs(study_json["out"], exist_ok=True)

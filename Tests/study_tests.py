@@ -320,6 +320,42 @@ class Archives(Folder):
         self.assertIn("1 archived with other options left out (first: mu-s0.1)", result.stdout)
         self.assertEqual(len([c for c in read_calls(log) if "--out" in c]), 1)
 
+    def test_a_stopped_case_resumes_from_its_archived_restart_file_in_a_fresh_folder(self):
+        out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
+        path = self.fake_study("mu-s = 0.1", fixed="steps = 40\nstep-seconds = 0.05\n")
+        first = subprocess.Popen(STUDY + [path, "--out", out], stdout=subprocess.PIPE, text=True,
+                                 env=dict(os.environ, DPM_BUILD_DIR=BUILD))
+        pid = wait_for_driver(os.path.join(out, "cases", "mu-s0.1"))
+        time.sleep(1.0)  # 20 of 40 steps
+        os.kill(pid, signal.SIGKILL)
+        first.communicate(timeout=60)
+        kept = os.path.join(self.dir, "kept", "cases.json")
+        self.assertEqual(study(["archive", path, "--out", out, "--to", kept]).returncode, 0)
+        self.assertEqual(load_json(kept)["cases"], {}, "without --with-restarts a stopped case is not kept")
+        saved = study(["archive", path, "--out", out, "--to", kept, "--with-restarts"])
+        self.assertEqual(saved.returncode, 0, saved.stderr)
+        restart = os.path.join(self.dir, "kept", "cases-restarts", "mu-s0.1.restart")
+        self.assertTrue(os.path.isfile(restart))
+        self.assertEqual(load_json(kept)["cases"]["mu-s0.1"]["restart"], "mu-s0.1.restart")
+        fresh = os.path.join(self.dir, "fresh")
+        again = study([path, "--out", fresh, "--from-archive", kept], env={"FAKE_LOG": log}, timeout=60)
+        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
+        record = load_json(os.path.join(fresh, "cases", "mu-s0.1", "case.json"))
+        self.assertEqual([a["resumed"] for a in record["attempts"]], [False, True])
+        summary = load_json(os.path.join(fresh, "cases", "mu-s0.1", "summary.json"))
+        self.assertTrue(0 < summary["steps_here"] < 40, summary["steps_here"])
+        reference = os.path.join(self.dir, "reference")
+        subprocess.run([FAKE, "--out", reference] + record["args"], check=True)
+        expected = load_json(os.path.join(reference, "summary.json"))
+        for s in (summary, expected):
+            for key in ("wall_seconds", "steps_here"):
+                s.pop(key)
+            s["parameters"].pop("out")
+        self.assertEqual(summary, expected)
+        self.assertEqual(study(["archive", path, "--out", fresh, "--to", kept, "--with-restarts"]).returncode, 0)
+        self.assertIn("summary", load_json(kept)["cases"]["mu-s0.1"])
+        self.assertFalse(os.path.exists(restart), "a finished case's restart file is removed from the archive")
+
     def test_a_file_that_is_not_an_archive_is_refused(self):
         path = self.fake_study("mu-s = 0.1")
         for name, text in (("bad.json", "{not json"), ("other.json", '{"cases": []}')):
@@ -327,6 +363,11 @@ class Archives(Folder):
             self.assertEqual(result.returncode, 2, result.stdout)
             self.assertIn("option --from-archive", result.stderr)
             self.assertIn("Study archive", result.stderr)
+        lost = self.write("lost.json", json.dumps({"format": "dpm-study-archive-1", "cases": {
+            "mu-s0.1": {"args": ["--steps", "2", "--step-seconds", "0.02", "--mu-s", "0.1"], "restart": "x.restart"}}}))
+        result = study([path, "--out", os.path.join(self.dir, "out"), "--from-archive", lost])
+        self.assertEqual(result.returncode, 2, result.stdout)
+        self.assertIn("lost-restarts/x.restart is missing", result.stderr)
         missing = study(["archive", path, "--out", os.path.join(self.dir, "none")])
         self.assertEqual(missing.returncode, 2)
         self.assertIn("--to", missing.stderr)
