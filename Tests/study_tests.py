@@ -75,6 +75,23 @@ class Folder(unittest.TestCase):
         with open(os.path.join(out, "results.csv")) as f:
             return list(csv.DictReader(f))
 
+    def assert_resumed_as_if_never_stopped(self, folder):
+        """The fake case in folder was stopped half-way and resumed: its summary is that of one run
+        without a stop (timings and the output folder aside). Returns its case.json."""
+        record = load_json(os.path.join(folder, "case.json"))
+        self.assertEqual([a["resumed"] for a in record["attempts"]], [False, True])
+        summary = load_json(os.path.join(folder, "summary.json"))
+        self.assertTrue(0 < summary["steps_here"] < 40, summary["steps_here"])
+        reference = os.path.join(self.dir, "reference")
+        subprocess.run([FAKE, "--out", reference] + record["args"], check=True)
+        expected = load_json(os.path.join(reference, "summary.json"))
+        for s in (summary, expected):
+            for key in ("wall_seconds", "steps_here"):
+                s.pop(key)
+            s["parameters"].pop("out")
+        self.assertEqual(summary, expected)
+        return record
+
 
 class Table2Expansion(Folder):
     def test_paper_preset_gives_756_distinct_cases_with_distinct_folders(self):
@@ -196,19 +213,8 @@ class LocalRuns(Folder):
 
     def test_a_killed_case_resumes_from_its_restart_file(self):
         folder, log = self.kill_one_case_and_rerun({})
-        record = load_json(os.path.join(folder, "case.json"))
-        self.assertEqual([a["resumed"] for a in record["attempts"]], [False, True])
+        record = self.assert_resumed_as_if_never_stopped(folder)
         self.assertEqual(record["command"][-2], "--restart")
-        summary = load_json(os.path.join(folder, "summary.json"))
-        self.assertTrue(0 < summary["steps_here"] < 40, summary["steps_here"])
-        reference = os.path.join(self.dir, "reference")
-        subprocess.run([FAKE, "--out", reference] + record["args"], check=True)
-        expected = load_json(os.path.join(reference, "summary.json"))
-        for s in (summary, expected):
-            for key in ("wall_seconds", "steps_here"):
-                s.pop(key)
-            s["parameters"].pop("out")
-        self.assertEqual(summary, expected)
 
     def test_without_restart_support_a_killed_case_reruns_from_scratch(self):
         folder, log = self.kill_one_case_and_rerun({"FAKE_NO_RESTART": "1"})
@@ -340,18 +346,7 @@ class Archives(Folder):
         fresh = os.path.join(self.dir, "fresh")
         again = study([path, "--out", fresh, "--from-archive", kept], env={"FAKE_LOG": log}, timeout=60)
         self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
-        record = load_json(os.path.join(fresh, "cases", "mu-s0.1", "case.json"))
-        self.assertEqual([a["resumed"] for a in record["attempts"]], [False, True])
-        summary = load_json(os.path.join(fresh, "cases", "mu-s0.1", "summary.json"))
-        self.assertTrue(0 < summary["steps_here"] < 40, summary["steps_here"])
-        reference = os.path.join(self.dir, "reference")
-        subprocess.run([FAKE, "--out", reference] + record["args"], check=True)
-        expected = load_json(os.path.join(reference, "summary.json"))
-        for s in (summary, expected):
-            for key in ("wall_seconds", "steps_here"):
-                s.pop(key)
-            s["parameters"].pop("out")
-        self.assertEqual(summary, expected)
+        self.assert_resumed_as_if_never_stopped(os.path.join(fresh, "cases", "mu-s0.1"))
         self.assertEqual(study(["archive", path, "--out", fresh, "--to", kept, "--with-restarts"]).returncode, 0)
         self.assertIn("summary", load_json(kept)["cases"]["mu-s0.1"])
         self.assertFalse(os.path.exists(restart), "a finished case's restart file is removed from the archive")
