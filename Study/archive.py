@@ -6,9 +6,9 @@ attempt took, and the case's summary.json: all that collect reads. Paths into th
 kept as $STUDY/..., and become the folder it is restored into. With --with-restarts a stopped
 case's restart file and the run.h5 it resumes (in FILE-restarts/, megabytes each) are kept too, so
 that a run too long for one sitting resumes elsewhere; they are removed from there once the case
-is archived finished. Run files (run.h5, restarts)
-stay out. `Study archive --out DIR --to FILE` writes it (adding to a FILE that exists);
-`--from-archive FILE` on a run or on collect puts its cases into the study folder first.
+is archived finished; otherwise run files (run.h5, restarts) stay out.
+`Study archive --out DIR --to FILE` writes it (adding to a FILE that exists); `--from-archive
+FILE` on a run or on collect puts its cases into the study folder first.
 """
 import json
 import os
@@ -81,10 +81,10 @@ def folder_records(study_json, path, with_restarts):
     for entry in study_json["cases"]:
         folder = case_runner.case_dir(study_json["out"], entry["name"])
         current, changed = case_runner.state(folder, entry["args"])
-        record = {"factors": entry["factors"], "args": entry["args"], "attempts": attempts_of(folder)}
-        restart = os.path.join(folder, "run.restart")
         if changed:
             continue
+        record = {"factors": entry["factors"], "args": entry["args"], "attempts": attempts_of(folder)}
+        restart = os.path.join(folder, "run.restart")
         if current == "finished":
             summary = case_runner.read_json(os.path.join(folder, "summary.json"))
             records[entry["name"]] = dict(record, summary=replace_prefix(summary, study_json["out"], STUDY_FOLDER))
