@@ -151,9 +151,11 @@ add_test(NAME analysis.BadInput COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_
 add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> $<TARGET_FILE:BouncingBall> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
 
 # The Study tool (Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
-# killed case resumed or rerun, collection); the tiny study run locally with one case killed by
-# SIGKILL and resumed (about 1 min); the same study through a local SLURM cluster (77: skipped).
+# killed case resumed or rerun, collection); archives (study.archive); the tiny study run locally
+# with one case killed by SIGKILL and resumed (about 1 min); the same study through a local SLURM
+# cluster (77: skipped).
 add_test(NAME study.unit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+add_test(NAME study.archive COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_archive_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME study.local_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_local_tiny_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME study.slurm_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_slurm_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(study.slurm_tiny PROPERTIES SKIP_RETURN_CODE 77)

@@ -5,92 +5,25 @@ folder), the drivers' --check of every level before anything runs, local runs of
 (failures, a killed case resumed from its restart file or rerun without one, changed options, the
 Study itself killed: its workers and drivers die with it), collection and the fit.
 usage: study_tests.py SOURCE_DIR BUILD_DIR"""
-import csv
-import json
 import os
 import random
 import shutil
 import signal
 import subprocess
 import sys
-import tempfile
 import time
 import unittest
 
-SOURCE, BUILD = (os.path.abspath(a) for a in sys.argv[1:3])
-sys.argv[1:3] = []
-sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-sys.path.insert(0, os.path.join(SOURCE, "Study"))
-import slurm_backend  # noqa: E402
-import study_file  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from driver_process import command_lines, find_driver  # noqa: E402
+from study_test_support import (BUILD, FAKE, STUDY, Folder, load_json, read_calls, read_text,  # noqa: E402
+                                study, wait_for_driver)
+import slurm_backend  # noqa: E402  (Study/, on the path since study_test_support)
+import study_file  # noqa: E402
+from driver_process import command_lines  # noqa: E402
 
-STUDY = [sys.executable, os.path.join(SOURCE, "Study", "study.py")]
-FAKE = os.path.join(SOURCE, "Tests", "study_fake_driver.py")
 TABLE2 = {"tool": ["blade", "roller"], "mu-s": ["0.5", "0.4", "0.3", "0.25", "0.2", "0.1", "0.05"],
           "mu-r": ["0.4", "0.3", "0.2", "0.1", "0.05", "0.005"], "bond-number": ["0", "4", "15"],
           "tool-speed": ["0.01", "0.05", "0.1"]}
-
-
-def read_text(path):
-    with open(path) as f:
-        return f.read()
-
-
-def load_json(path):
-    with open(path) as f:
-        return json.load(f)
-
-
-def read_calls(log):
-    """The argument lists the fake driver logged (FAKE_LOG), one JSON list a line."""
-    with open(log) as f:
-        return [json.loads(line) for line in f]
-
-
-def study(args, env=None, **kw):
-    return subprocess.run(STUDY + args, capture_output=True, text=True, env=dict(os.environ, DPM_BUILD_DIR=BUILD,
-                          **(env or {})), **kw)
-
-
-class Folder(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.mkdtemp(prefix="study-test-")
-
-    def tearDown(self):
-        shutil.rmtree(self.dir, ignore_errors=True)
-
-    def write(self, name, text):
-        path = os.path.join(self.dir, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
-
-    def fake_study(self, factors, fixed="steps = 2\nstep-seconds = 0.02\n", extra=""):
-        return self.write("fake.ini", f"[study]\nname = fake\ndriver = {FAKE}\n[fixed]\n{fixed}[factors]\n{factors}\n"
-                          + extra)
-
-    def read_csv(self, out):
-        with open(os.path.join(out, "results.csv")) as f:
-            return list(csv.DictReader(f))
-
-    def assert_resumed_as_if_never_stopped(self, folder):
-        """The fake case in folder was stopped half-way and resumed: its summary is that of one run
-        without a stop (timings and the output folder aside). Returns its case.json."""
-        record = load_json(os.path.join(folder, "case.json"))
-        self.assertEqual([a["resumed"] for a in record["attempts"]], [False, True])
-        summary = load_json(os.path.join(folder, "summary.json"))
-        self.assertTrue(0 < summary["steps_here"] < 40, summary["steps_here"])
-        reference = os.path.join(self.dir, "reference")
-        subprocess.run([FAKE, "--out", reference] + record["args"], check=True)
-        expected = load_json(os.path.join(reference, "summary.json"))
-        for s in (summary, expected):
-            for key in ("wall_seconds", "steps_here"):
-                s.pop(key)
-            s["parameters"].pop("out")
-        self.assertEqual(summary, expected)
-        return record
 
 
 class Table2Expansion(Folder):
@@ -269,103 +202,6 @@ class Collection(Folder):
         self.assertEqual(fit["n"], 8)
         for name in ("mf_maps_all.png", "cv_mf.png", "retained_psd_all.png"):
             self.assertGreater(os.path.getsize(os.path.join(out, "figures", name)), 10000, name)
-
-
-class Archives(Folder):
-    """Study archive and --from-archive: finished cases carried to a fresh folder, merged, refused."""
-
-    def test_archived_cases_are_skipped_in_a_fresh_folder_and_collected_the_same(self):
-        out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
-        path = self.fake_study("mu-s = 0.1, 0.2, 0.4")
-        first = study([path, "--out", out, "--select", "mu-s=0.1|0.2"])
-        self.assertEqual(first.returncode, 0, first.stderr)
-        kept = os.path.join(self.dir, "kept", "cases.json")
-        saved = study(["archive", path, "--out", out, "--to", kept])
-        self.assertEqual(saved.returncode, 0, saved.stderr)
-        self.assertIn("2 finished case(s)", saved.stdout)
-        record = load_json(kept)
-        self.assertEqual(sorted(record["cases"]), ["mu-s0.1", "mu-s0.2"])
-        self.assertNotIn(self.dir, read_text(kept), "an archive names no folder of this machine")
-        fresh = os.path.join(self.dir, "fresh")
-        again = study([path, "--out", fresh, "--from-archive", kept], env={"FAKE_LOG": log})
-        self.assertEqual(again.returncode, 0, again.stderr)
-        self.assertIn("2 case(s) restored", again.stdout)
-        self.assertEqual([c[c.index("--mu-s") + 1] for c in read_calls(log) if "--out" in c], ["0.4"],
-                         "only the case missing from the archive runs")
-        before = {r["case"]: r for r in self.read_csv(out)}
-        after = {r["case"]: r for r in self.read_csv(fresh)}
-        for name in ("mu-s0.1", "mu-s0.2"):
-            self.assertEqual(after[name], before[name])
-        restored = load_json(os.path.join(fresh, "cases", "mu-s0.1", "summary.json"))
-        self.assertEqual(restored["parameters"]["out"], os.path.join(fresh, "cases", "mu-s0.1"))
-        self.assertEqual(after["mu-s0.4"]["status"], "finished")
-        merged = study(["archive", "--out", fresh, "--to", kept])
-        self.assertEqual(merged.returncode, 0, merged.stderr)
-        self.assertEqual(sorted(load_json(kept)["cases"]), ["mu-s0.1", "mu-s0.2", "mu-s0.4"])
-
-    def test_collect_from_an_archive_alone(self):
-        out = os.path.join(self.dir, "out")
-        path = self.fake_study("mu-s = 0.1, 0.2")
-        self.assertEqual(study([path, "--out", out]).returncode, 0)
-        kept = os.path.join(self.dir, "cases.json")
-        self.assertEqual(study(["archive", path, "--out", out, "--to", kept]).returncode, 0)
-        other = os.path.join(self.dir, "other")
-        result = study(["collect", path, "--out", other, "--from-archive", kept])
-        self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertEqual([r["status"] for r in self.read_csv(other)], ["finished", "finished"])
-
-    def test_a_case_archived_with_other_options_is_left_out_and_rerun(self):
-        out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
-        path = self.fake_study("mu-s = 0.1")
-        self.assertEqual(study([path, "--out", out]).returncode, 0)
-        kept = os.path.join(self.dir, "cases.json")
-        self.assertEqual(study(["archive", path, "--out", out, "--to", kept]).returncode, 0)
-        result = study([path, "--out", os.path.join(self.dir, "seed7"), "--set", "seed=7", "--from-archive", kept],
-                       env={"FAKE_LOG": log})
-        self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertIn("1 archived with other options left out (first: mu-s0.1)", result.stdout)
-        self.assertEqual(len([c for c in read_calls(log) if "--out" in c]), 1)
-
-    def test_a_stopped_case_resumes_from_its_archived_restart_file_in_a_fresh_folder(self):
-        out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
-        path = self.fake_study("mu-s = 0.1", fixed="steps = 40\nstep-seconds = 0.05\n")
-        first = subprocess.Popen(STUDY + [path, "--out", out], stdout=subprocess.PIPE, text=True,
-                                 env=dict(os.environ, DPM_BUILD_DIR=BUILD))
-        pid = wait_for_driver(os.path.join(out, "cases", "mu-s0.1"))
-        time.sleep(1.0)  # 20 of 40 steps
-        os.kill(pid, signal.SIGKILL)
-        first.communicate(timeout=60)
-        kept = os.path.join(self.dir, "kept", "cases.json")
-        self.assertEqual(study(["archive", path, "--out", out, "--to", kept]).returncode, 0)
-        self.assertEqual(load_json(kept)["cases"], {}, "without --with-restarts a stopped case is not kept")
-        saved = study(["archive", path, "--out", out, "--to", kept, "--with-restarts"])
-        self.assertEqual(saved.returncode, 0, saved.stderr)
-        restart = os.path.join(self.dir, "kept", "cases-restarts", "mu-s0.1.restart")
-        self.assertTrue(os.path.isfile(restart))
-        self.assertEqual(load_json(kept)["cases"]["mu-s0.1"]["restart"], "mu-s0.1.restart")
-        fresh = os.path.join(self.dir, "fresh")
-        again = study([path, "--out", fresh, "--from-archive", kept], env={"FAKE_LOG": log}, timeout=60)
-        self.assertEqual(again.returncode, 0, again.stdout + again.stderr)
-        self.assert_resumed_as_if_never_stopped(os.path.join(fresh, "cases", "mu-s0.1"))
-        self.assertEqual(study(["archive", path, "--out", fresh, "--to", kept, "--with-restarts"]).returncode, 0)
-        self.assertIn("summary", load_json(kept)["cases"]["mu-s0.1"])
-        self.assertFalse(os.path.exists(restart), "a finished case's restart file is removed from the archive")
-
-    def test_a_file_that_is_not_an_archive_is_refused(self):
-        path = self.fake_study("mu-s = 0.1")
-        for name, text in (("bad.json", "{not json"), ("other.json", '{"cases": []}')):
-            result = study([path, "--out", os.path.join(self.dir, "out"), "--from-archive", self.write(name, text)])
-            self.assertEqual(result.returncode, 2, result.stdout)
-            self.assertIn("option --from-archive", result.stderr)
-            self.assertIn("Study archive", result.stderr)
-        lost = self.write("lost.json", json.dumps({"format": "dpm-study-archive-1", "cases": {
-            "mu-s0.1": {"args": ["--steps", "2", "--step-seconds", "0.02", "--mu-s", "0.1"], "restart": "x.restart"}}}))
-        result = study([path, "--out", os.path.join(self.dir, "out"), "--from-archive", lost])
-        self.assertEqual(result.returncode, 2, result.stdout)
-        self.assertIn("lost-restarts/x.restart is missing", result.stderr)
-        missing = study(["archive", path, "--out", os.path.join(self.dir, "none")])
-        self.assertEqual(missing.returncode, 2)
-        self.assertIn("--to", missing.stderr)
 
 
 class DriverChecks(Folder):
@@ -616,14 +452,6 @@ class SlurmScript(Folder):
         self.assertIn("#SBATCH --cpus-per-task=2\n", script)
         self.assertIn("#SBATCH --time=1:00:00\n", script)
         self.assertIn('--run-case "$SLURM_ARRAY_TASK_ID" --cases /o/c.json', script)
-
-
-def wait_for_driver(folder, timeout=30.0):
-    """The pid of the driver process writing into folder (found in /proc)."""
-    pid = find_driver(folder, timeout)
-    if pid is None:
-        raise AssertionError(f"no driver started for {folder}")
-    return pid
 
 
 if __name__ == "__main__":
