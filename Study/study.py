@@ -55,12 +55,13 @@ def make_parser(collect, command="collect"):
         p.add_argument("--to", required=True, metavar="FILE",
                        help="the archive to write (JSON; the folder's finished cases are added to it)")
         p.add_argument("--with-restarts", action="store_true",
-                       help="also the stopped cases' restart files, into FILE-restarts/ (megabytes each), so "
-                       "that they resume from the archive")
+                       help="also each stopped case's run.restart and run.h5, into FILE-restarts/ (megabytes "
+                       "each), so that it resumes from the archive")
         return p
     p.add_argument("--from-archive", metavar="FILE",
-                   help="first put the cases of this archive (Study archive) into the study folder, where "
-                   "they are not finished there: they are skipped and collected as finished")
+                   help="first put the cases of this archive (Study archive) into the study folder, each "
+                   "where the folder has not finished it: finished ones are skipped and collected, stopped "
+                   "ones resume")
     if collect:
         return p
     p.add_argument("--dry-run", action="store_true", help="print the case table and the count; run nothing")
@@ -297,7 +298,7 @@ def main(argv):
             if args.study or args.preset:
                 study_json = expand(args, check=False)  # collecting runs nothing: no driver checks
             elif args.out and os.path.isfile(os.path.join(args.out, "study.json")):
-                study_json = read_study_json(os.path.join(args.out, "study.json"), "collect")
+                study_json = read_study_json(os.path.join(args.out, "study.json"), argv[0])
             else:
                 raise StudyError(f"{argv[0]}: give the study file (or --preset) or --out DIR of a study that ran")
             import archive
