@@ -5,15 +5,11 @@ options rerun, bad archives refused, and a stopped case resumed from its archive
 usage: study_archive_tests.py SOURCE_DIR BUILD_DIR"""
 import json
 import os
-import signal
-import subprocess
 import sys
-import time
 import unittest
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_test_support import (BUILD, STUDY, Folder, load_json, read_calls, read_text, study,  # noqa: E402
-                                wait_for_driver)
+from study_test_support import Folder, load_json, read_calls, read_text, study  # noqa: E402
 
 
 class Archives(Folder):
@@ -74,12 +70,7 @@ class Archives(Folder):
     def test_a_stopped_case_resumes_from_its_archived_restart_file_in_a_fresh_folder(self):
         out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
         path = self.fake_study("mu-s = 0.1", fixed="steps = 40\nstep-seconds = 0.05\n")
-        first = subprocess.Popen(STUDY + [path, "--out", out], stdout=subprocess.PIPE, text=True,
-                                 env=dict(os.environ, DPM_BUILD_DIR=BUILD))
-        pid = wait_for_driver(os.path.join(out, "cases", "mu-s0.1"))
-        time.sleep(1.0)  # 20 of 40 steps
-        os.kill(pid, signal.SIGKILL)
-        first.communicate(timeout=60)
+        self.kill_case_half_way(path, out)
         kept = os.path.join(self.dir, "kept", "cases.json")
         self.assertEqual(study(["archive", path, "--out", out, "--to", kept]).returncode, 0)
         self.assertEqual(load_json(kept)["cases"], {}, "without --with-restarts a stopped case is not kept")

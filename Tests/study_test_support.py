@@ -5,9 +5,11 @@ import csv
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 SOURCE, BUILD = (os.path.abspath(a) for a in sys.argv[1:3])
@@ -79,6 +81,17 @@ class Folder(unittest.TestCase):
             s["parameters"].pop("out")
         self.assertEqual(summary, expected)
         return record
+
+    def kill_case_half_way(self, path, out, args=(), env=None):
+        """Runs the fake study at path (cases of 40 steps of 0.05 s) into out and kills case mu-s0.1's
+        driver with SIGKILL after about 20 steps; returns the Study's (exit code, stdout)."""
+        first = subprocess.Popen(STUDY + [path, "--out", out] + list(args), stdout=subprocess.PIPE, text=True,
+                                 env=dict(os.environ, DPM_BUILD_DIR=BUILD, **(env or {})))
+        pid = wait_for_driver(os.path.join(out, "cases", "mu-s0.1"))
+        time.sleep(1.0)  # 20 of 40 steps
+        os.kill(pid, signal.SIGKILL)
+        stdout, _ = first.communicate(timeout=60)
+        return first.returncode, stdout
 
 
 def wait_for_driver(folder, timeout=30.0):

@@ -128,14 +128,9 @@ class LocalRuns(Folder):
         out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
         path = self.fake_study("mu-s = 0.1, 0.2", fixed="steps = 40\nstep-seconds = 0.05\n")
         env = dict(env, FAKE_LOG=log)
-        first = subprocess.Popen(STUDY + [path, "--out", out, "--jobs", "2"], stdout=subprocess.PIPE, text=True,
-                                 env=dict(os.environ, DPM_BUILD_DIR=BUILD, **env))
         folder = os.path.join(out, "cases", "mu-s0.1")
-        pid = wait_for_driver(folder)
-        time.sleep(1.0)  # 20 of 40 steps
-        os.kill(pid, signal.SIGKILL)
-        stdout, _ = first.communicate(timeout=60)
-        self.assertEqual(first.returncode, 1, stdout)
+        code, stdout = self.kill_case_half_way(path, out, ["--jobs", "2"], env)
+        self.assertEqual(code, 1, stdout)
         self.assertIn("killed by signal 9 (SIGKILL)", read_text(os.path.join(folder, "failure.txt")))
         self.assertFalse(os.path.exists(os.path.join(folder, "summary.json")))
         again = study([path, "--out", out, "--jobs", "2"], env=env, timeout=60)
