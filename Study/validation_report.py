@@ -37,10 +37,25 @@ class BadInput(Exception):
     pass
 
 
-def read_results(path):
-    """The finished cases of a results.csv as dicts with float factors and results."""
+def fixed_options(folder):
+    """The options every case of the study shares ([fixed] in its study file, kept in study.json): a
+    results.csv has a column only for the factors, so a scene value the study fixed is read here."""
+    path = os.path.join(folder, "study.json")
+    if not os.path.isfile(path):
+        return {}
+    try:
+        with open(path) as f:
+            return json.load(f).get("fixed", {})
+    except (OSError, ValueError) as e:
+        raise BadInput(f"{path}: {type(e).__name__}: {e}")
+
+
+def read_results(folder):
+    """The finished cases of FOLDER/results.csv as dicts with float factors and results."""
+    path = os.path.join(folder, "results.csv")
     if not os.path.isfile(path):
         raise BadInput(f"{path}: no results.csv (run the study, then `Study collect --out STUDY`)")
+    fixed = fixed_options(folder)
     rows = []
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
@@ -49,12 +64,14 @@ def read_results(path):
             try:
                 out = {"tool": row["tool"], "mf": 100.0 * float(row["mass_fraction"])}
                 for key in ("mu-s", "mu-r", "bond-number", "tool-speed"):
-                    out[key] = float(row[key])
-                out["seed"] = int(float(row.get("seed") or 1))
+                    value = row.get(key)
+                    out[key] = float(value if value not in (None, "") else fixed[key])
+                out["seed"] = int(float(row.get("seed") or fixed.get("seed") or 1))
                 for key in ("cv", "cv_xy"):
                     out[key] = float(row[key]) if row.get(key) not in (None, "") else math.nan
             except (KeyError, ValueError) as e:
-                raise BadInput(f"{path}: case {row.get('case')}: {type(e).__name__}: {e}")
+                raise BadInput(f"{path}: case {row.get('case')}: {type(e).__name__}: {e} "
+                               "(neither a column of results.csv nor a fixed option in study.json)")
             rows.append(out)
     return rows
 
@@ -370,8 +387,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     out = args.out or args.study
     try:
-        rows = read_results(os.path.join(args.study, "results.csv"))
-        full = read_results(os.path.join(args.full, "results.csv")) if args.full else []
+        rows = read_results(args.study)
+        full = read_results(args.full) if args.full else []
     except BadInput as e:
         print(f"validation_report: {e}", file=sys.stderr)
         return 2

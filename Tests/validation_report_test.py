@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Study/validation_report.py on synthetic results: a study that obeys every statement T1-T6 gets
 'holds' for each; one that breaks a statement gets 'does not hold' for it; figures are written;
-a missing results.csv exits 2.  validation_report_test.py SOURCE_DIR WORK_DIR"""
+the full-scene study's fixed options come from its study.json; a missing results.csv, or a scene
+value in neither results.csv nor study.json, exits 2.  validation_report_test.py SOURCE_DIR WORK_DIR"""
 import csv
 import json
 import os
@@ -64,6 +65,19 @@ def write_study(folder, broken=None):
         w.writerow([len(cases), "failed", "failed", "blade", "D", 0, 0.1, 0.05, 0.005, 3, "", "", ""])
 
 
+def write_full_study(folder, fixed):
+    """The full-scene study as Study writes it: its fixed options are only in study.json."""
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "study.json"), "w") as f:
+        json.dump({"name": "full", "fixed": fixed}, f)
+    with open(os.path.join(folder, "results.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["index", "case", "status", "tool", "driver", "tool-speed", "mass_fraction", "cv", "cv_xy"])
+        for i, (tool, v, mf) in enumerate((("blade", 0.1, 11.0), ("blade", 0.01, 45.0), ("roller", 0.1, 21.0),
+                                           ("roller", 0.01, 55.0))):
+            w.writerow([i, f"{tool}{v}", "finished", tool, "D", v, mf / 100.0, 0.5, 0.45])
+
+
 def run(folder, *extra):
     return subprocess.run(["/usr/bin/python3", script, folder, *extra], capture_output=True, text=True)
 
@@ -85,6 +99,19 @@ write_study(broken, broken="T2")
 done = run(broken)
 result = json.load(open(os.path.join(broken, "verdicts.json")))["statements"]["T2"]
 check(done.returncode == 0 and result["verdict"] == "does not hold", f"a blade above the roller breaks T2: {result['verdict']}")
+
+full = os.path.join(work, "full")
+write_full_study(full, {"preset": "paper", "mu-s": "0.05", "mu-r": "0.005", "bond-number": "0", "threads": "2"})
+done = run(good, "--full", full)
+statements = json.load(open(os.path.join(good, "verdicts.json")))["statements"]
+check(done.returncode == 0 and "full scene blade 45.0 % at 10 mm/s" in statements["T5"]["numbers"],
+      f"the full scene's speed line is read with study.json's fixed options: {statements['T5']['numbers'][-120:]}")
+check(abs(statements["T2"]["mf_max"]["roller"] - 55.0) < 1e-9, f"the full scene's MF_max counts: {statements['T2']['mf_max']}")
+
+write_full_study(full, {"preset": "paper", "mu-s": "0.05", "bond-number": "0"})
+done = run(good, "--full", full)
+check(done.returncode == 2 and "mu-r" in done.stderr and "study.json" in done.stderr,
+      f"a scene value nowhere: exit {done.returncode}, {done.stderr.strip()}")
 
 done = run(os.path.join(work, "missing"))
 check(done.returncode == 2 and "results.csv" in done.stderr, f"no results.csv: exit {done.returncode}, {done.stderr.strip()}")
