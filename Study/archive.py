@@ -112,12 +112,8 @@ def write(study_json, path, with_restarts=False):
                 os.remove(kept_file(path, case, name))
     directory = os.path.dirname(os.path.abspath(path))
     os.makedirs(directory, exist_ok=True)
-    tmp = path + ".tmp"
-    with open(tmp, "w") as f:
-        json.dump({"format": FORMAT, "study": study_json["name"], "cases": dict(sorted(cases.items()))}, f,
-                  indent=1, sort_keys=True)
-        f.write("\n")
-    os.replace(tmp, path)
+    case_runner.write_json(path, {"format": FORMAT, "study": study_json["name"], "cases": dict(sorted(cases.items()))},
+                           sort_keys=True)
     return sum("summary" in r for r in new.values()), sum("summary" not in r for r in new.values()), len(cases)
 
 

@@ -29,11 +29,12 @@ def read_json(path):
         return None
 
 
-def write_json(path, value):
+def write_json(path, value, sort_keys=False):
     """Atomic: a reader sees the old file or the new one, never half of one."""
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
-        json.dump(value, f, indent=1)
+        json.dump(value, f, indent=1, sort_keys=sort_keys)
+        f.write("\n")
     os.replace(tmp, path)
 
 
