@@ -135,9 +135,9 @@ def restore(study_json, path):
         stopped = "summary" not in record
         if current == "finished" or (stopped and os.path.isfile(os.path.join(folder, "run.restart"))):
             continue
-        if stopped and not os.path.isfile(os.path.join(restart_folder(path), record["restart"])):
-            raise StudyError(f"option --from-archive: case {entry['name']}: its restart file "
-                             f"{os.path.join(restart_folder(path), record['restart'])} is missing")
+        restart = kept_file(path, entry["name"], "run.restart")
+        if stopped and not os.path.isfile(restart):
+            raise StudyError(f"option --from-archive: case {entry['name']}: its restart file {restart} is missing")
         shutil.rmtree(folder, ignore_errors=True)
         os.makedirs(folder)
         case = {k: entry[k] for k in ("index", "name", "driver", "factors", "args")}

@@ -98,7 +98,7 @@ class Archives(Folder):
             "mu-s0.1": {"args": ["--steps", "2", "--step-seconds", "0.02", "--mu-s", "0.1"], "restart": "x.restart"}}}))
         result = study([path, "--out", os.path.join(self.dir, "out"), "--from-archive", lost])
         self.assertEqual(result.returncode, 2, result.stdout)
-        self.assertIn("lost-restarts/x.restart is missing", result.stderr)
+        self.assertIn("lost-restarts/mu-s0.1.restart is missing", result.stderr)  # the name kept_file gives
         missing = study(["archive", path, "--out", os.path.join(self.dir, "none")])
         self.assertEqual(missing.returncode, 2)
         self.assertIn("--to", missing.stderr)
