@@ -181,8 +181,9 @@ def t3(p):
     """Blade: Bo 0 -> 4 barely changes MF, Bo 15 lowers it."""
     d4, s4, n4 = map_mean_difference(p, "blade", 4.0, 0.0)
     d15, s15, n15 = map_mean_difference(p, "blade", 15.0, 0.0)
-    if n4 == 0 or n15 == 0:
-        return {"verdict": "not run", "numbers": "the blade's Bo maps are incomplete"}
+    if n4 < 9 or n15 < 9:
+        return {"verdict": "not run", "numbers": f"the blade's Bo maps are incomplete ({n4} and {n15} of 9 points "
+                                                 "compare Bo 4 and Bo 15 with Bo 0)"}
     barely = abs(d4) < 2.0 * s4 or abs(d4) < abs(d15) / 3.0
     lowers = d15 < -2.0 * s15
     return {"verdict": verdict(barely and lowers),

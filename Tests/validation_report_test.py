@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Study/validation_report.py on synthetic results: a study that obeys every statement T1-T6 gets
-'holds' for each; one that breaks a statement gets 'does not hold' for it; figures are written;
+'holds' for each; one that breaks a statement gets 'does not hold' for it, one with a map
+incomplete 'not run'; figures are written;
 the full-scene study's fixed options come from its study.json; a missing results.csv, or a scene
 value in neither results.csv nor study.json, exits 2.  validation_report_test.py SOURCE_DIR WORK_DIR"""
 import csv
@@ -99,6 +100,15 @@ write_study(broken, broken="T2")
 done = run(broken)
 result = json.load(open(os.path.join(broken, "verdicts.json")))["statements"]["T2"]
 check(done.returncode == 0 and result["verdict"] == "does not hold", f"a blade above the roller breaks T2: {result['verdict']}")
+
+partial = os.path.join(work, "partial")  # the blade's Bo 15 map without its mu_s 0.5 row
+os.makedirs(partial, exist_ok=True)
+with open(os.path.join(good, "results.csv")) as f, open(os.path.join(partial, "results.csv"), "w") as g:
+    g.writelines(line for line in f if not (",blade,D,15," in line and ",0.5," in line))
+done = run(partial)
+result = json.load(open(os.path.join(partial, "verdicts.json")))["statements"]
+check(done.returncode == 0 and result["T3"]["verdict"] == result["T4"]["verdict"] == "not run",
+      f"an incomplete Bo 15 map gives no T3 or T4 verdict: {result['T3']['verdict']}, {result['T3']['numbers']}")
 
 full = os.path.join(work, "full")
 write_full_study(full, {"preset": "paper", "mu-s": "0.05", "mu-r": "0.005", "bond-number": "0", "threads": "2"})
