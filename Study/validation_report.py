@@ -137,21 +137,20 @@ def t1(p):
 def t2(p, full):
     """The roller gives a higher MF than the blade everywhere; MF_max about 60 % against 50 %."""
     above, below, unresolved = 0, 0, 0
-    for bo in (0.0, 15.0):
-        for s in MU_S:
-            for r in MU_R:
-                a, b = ("roller", bo, MAP_SPEED, s, r), ("blade", bo, MAP_SPEED, s, r)
-                if not (p.has(*a) and p.has(*b)):
-                    continue
-                d, _, resolved = difference(p, a, b)
-                if not resolved:
-                    unresolved += 1
-                elif d > 0:
-                    above += 1
-                else:
-                    below += 1
-    if above + below + unresolved == 0:
-        return {"verdict": "not run", "numbers": "no point with both tools"}
+    points = [(bo, s, r) for bo in (0.0, 15.0) for s in MU_S for r in MU_R]
+    missing = sum(not (p.has("roller", bo, MAP_SPEED, s, r) and p.has("blade", bo, MAP_SPEED, s, r))
+                  for bo, s, r in points)
+    if missing:
+        return {"verdict": "not run", "numbers": f"{missing} of the {len(points)} points of the Bo 0 and 15 maps "
+                                                 "lack one tool or both"}
+    for bo, s, r in points:
+        d, _, resolved = difference(p, ("roller", bo, MAP_SPEED, s, r), ("blade", bo, MAP_SPEED, s, r))
+        if not resolved:
+            unresolved += 1
+        elif d > 0:
+            above += 1
+        else:
+            below += 1
     mf_max = {}
     for tool in ("blade", "roller"):
         values = [p.mean(*k) for k in p.seeds if k[0] == tool] + [r["mf"] for r in full if r["tool"] == tool]

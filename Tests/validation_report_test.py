@@ -107,8 +107,8 @@ with open(os.path.join(good, "results.csv")) as f, open(os.path.join(partial, "r
     g.writelines(line for line in f if not (",blade,D,15," in line and ",0.5," in line))
 done = run(partial)
 result = json.load(open(os.path.join(partial, "verdicts.json")))["statements"]
-check(done.returncode == 0 and result["T3"]["verdict"] == result["T4"]["verdict"] == "not run",
-      f"an incomplete Bo 15 map gives no T3 or T4 verdict: {result['T3']['verdict']}, {result['T3']['numbers']}")
+check(done.returncode == 0 and result["T2"]["verdict"] == result["T3"]["verdict"] == result["T4"]["verdict"] == "not run",
+      f"an incomplete Bo 15 map gives no T2, T3 or T4 verdict: {result['T3']['verdict']}, {result['T3']['numbers']}")
 
 full = os.path.join(work, "full")
 write_full_study(full, {"preset": "paper", "mu-s": "0.05", "mu-r": "0.005", "bond-number": "0", "threads": "2"})
