@@ -12,3 +12,8 @@ target_link_libraries(FitMasterCurve PRIVATE dpm_analysis)
 # The free surface and dynamic angle of repose in a rotating drum (Drum/; the RotatingDrum driver).
 add_library(dpm_analysis_drum STATIC Drum/DrumSurface.cpp Drum/Avalanches.cpp)
 target_link_libraries(dpm_analysis_drum PUBLIC dpm_analysis)
+
+# Measures a finished spreading run's layer uniformity again with other coarse-graining settings
+# (a tool, not a driver): the kernel width's effect on cv without rerunning.
+add_executable(MeasureLayer Spreading/MeasureLayer.cpp)
+target_link_libraries(MeasureLayer PRIVATE dpm_analysis dpm_io)

@@ -149,6 +149,8 @@ add_test(NAME analysis.FitMasterCurve COMMAND /usr/bin/python3 ${CMAKE_CURRENT_S
 # Corrupt, truncated or repeated inputs of plot.py and FitMasterCurve: exit 2 with a message, no traceback.
 add_test(NAME analysis.BadInput COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/analysis_bad_input_test.py $<TARGET_FILE:FitMasterCurve> ${PROJECT_SOURCE_DIR}/Analysis/plot.py ${CMAKE_CURRENT_BINARY_DIR}/analysis/bad_input)
 add_test(NAME analysis.plot COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/plot_test.py $<TARGET_FILE:BladeSpreading> $<TARGET_FILE:BouncingBall> ${PROJECT_SOURCE_DIR}/Analysis/plot.py $<TARGET_FILE:FitMasterCurve> ${CMAKE_CURRENT_BINARY_DIR}/analysis/plot ${DPM_TINY_SCENE})
+# MeasureLayer: a finished run's uniformity again, its own settings bit for bit, another width, bad input.
+add_test(NAME analysis.MeasureLayer COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/measure_layer_test.py $<TARGET_FILE:BladeSpreading> $<TARGET_FILE:MeasureLayer> ${CMAKE_CURRENT_BINARY_DIR}/analysis/measure_layer ${DPM_TINY_SCENE})
 
 # The Study tool (Study/): Table 2 expansion, study-file errors, a fake driver (failures, a
 # killed case resumed or rerun, collection); archives (study.archive); the tiny study run locally
