@@ -29,6 +29,7 @@ from plot import fit_with_numpy, master_curve  # noqa: E402
 MU_S, MU_R = (0.05, 0.2, 0.5), (0.005, 0.1, 0.4)
 LOW_S, HIGH_S, LOW_R, HIGH_R = MU_S[0], MU_S[-1], MU_R[0], MU_R[-1]
 MAP_SPEED = 0.1
+LINE_SPEEDS = (0.01, 0.05, MAP_SPEED)  # the speed lines of T5
 PAPER_FITS = {"blade": {"p2": (3.0, 0.4), "d2": (20.5, 1.0)}, "roller": {"p2": (3.0, 0.2), "d2": (23.5, 1.0)}}
 PAPER_MF_MAX = {"blade": 50.0, "roller": 60.0}  # %, the paper's summary
 
@@ -207,7 +208,7 @@ def t4(p):
 
 
 def speed_line(p, tool, bo, s, r):
-    return [(v, p.mean(tool, bo, v, s, r), p.sigma(tool, bo, v, s, r)) for v in (0.01, 0.05, 0.1)
+    return [(v, p.mean(tool, bo, v, s, r), p.sigma(tool, bo, v, s, r)) for v in LINE_SPEEDS
             if p.has(tool, bo, v, s, r)]
 
 
@@ -215,8 +216,9 @@ def t5(p, full):
     """MF falls with speed (Bo 0); the roller at Bo 15, high mu_r, low mu_s: a higher speed raises MF."""
     blade = speed_line(p, "blade", 0.0, LOW_S, LOW_R)
     roller = speed_line(p, "roller", 15.0, LOW_S, HIGH_R)
-    if len(blade) < 2 or len(roller) < 2:
-        return {"verdict": "not run", "numbers": "the speed lines are incomplete"}
+    if len(blade) < len(LINE_SPEEDS) or len(roller) < len(LINE_SPEEDS):
+        return {"verdict": "not run", "numbers": f"the speed lines are incomplete (blade {len(blade)}, roller "
+                f"{len(roller)} of the {len(LINE_SPEEDS)} speeds)"}
     falls = blade[0][1] - blade[-1][1]
     falls_s = math.hypot(blade[0][2], blade[-1][2])
     rises = roller[-1][1] - roller[0][1]

@@ -101,14 +101,17 @@ done = run(broken)
 result = json.load(open(os.path.join(broken, "verdicts.json")))["statements"]["T2"]
 check(done.returncode == 0 and result["verdict"] == "does not hold", f"a blade above the roller breaks T2: {result['verdict']}")
 
-partial = os.path.join(work, "partial")  # the blade's Bo 15 map without its mu_s 0.5 row
+partial = os.path.join(work, "partial")  # the blade's Bo 15 map without its mu_s 0.5 row, the roller's line without 10 mm/s
 os.makedirs(partial, exist_ok=True)
 with open(os.path.join(good, "results.csv")) as f, open(os.path.join(partial, "results.csv"), "w") as g:
-    g.writelines(line for line in f if not (",blade,D,15," in line and ",0.5," in line))
+    g.writelines(line for line in f if not (",blade,D,15," in line and ",0.5," in line)
+                 and ",roller,D,15,0.01," not in line)
 done = run(partial)
 result = json.load(open(os.path.join(partial, "verdicts.json")))["statements"]
 check(done.returncode == 0 and result["T2"]["verdict"] == result["T3"]["verdict"] == result["T4"]["verdict"] == "not run",
       f"an incomplete Bo 15 map gives no T2, T3 or T4 verdict: {result['T3']['verdict']}, {result['T3']['numbers']}")
+check(result["T5"]["verdict"] == "not run" and "roller 2 of the 3" in result["T5"]["numbers"],
+      f"a speed line without its slowest point gives no T5 verdict: {result['T5']['verdict']}, {result['T5']['numbers']}")
 
 full = os.path.join(work, "full")
 write_full_study(full, {"preset": "paper", "mu-s": "0.05", "mu-r": "0.005", "bond-number": "0", "threads": "2"})
