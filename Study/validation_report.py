@@ -30,6 +30,7 @@ MU_S, MU_R = (0.05, 0.2, 0.5), (0.005, 0.1, 0.4)
 LOW_S, HIGH_S, LOW_R, HIGH_R = MU_S[0], MU_S[-1], MU_R[0], MU_R[-1]
 MAP_SPEED = 0.1
 LINE_SPEEDS = (0.01, 0.05, MAP_SPEED)  # the speed lines of T5
+MAP_PANELS = [("blade", 0.0), ("blade", 4.0), ("blade", 15.0), ("roller", 0.0), ("roller", 15.0)]
 PAPER_FITS = {"blade": {"p2": (3.0, 0.4), "d2": (20.5, 1.0)}, "roller": {"p2": (3.0, 0.2), "d2": (23.5, 1.0)}}
 PAPER_MF_MAX = {"blade": 50.0, "roller": 60.0}  # %, the paper's summary
 
@@ -308,10 +309,31 @@ def table(p, results):
     return "\n".join(lines) + "\n"
 
 
+def map_tables(rows):
+    """The MF maps at 100 mm/s as markdown tables: each seed's MF in %, and the first seed's cv."""
+    lines = []
+    for tool, bo in MAP_PANELS:
+        cells = {}
+        for r in sorted(rows, key=lambda r: r["seed"]):
+            if (r["tool"], r["bond-number"], r["tool-speed"]) == (tool, bo, MAP_SPEED):
+                cells.setdefault((r["mu-s"], r["mu-r"]), []).append(r)
+        if not cells:
+            continue
+        lines += ["", f"{tool}, Bo {bo:g}, 100 mm/s: MF [%] of each seed (cv of the first)", "",
+                  "| mu_s \\ mu_r | " + " | ".join(f"{r:g}" for r in MU_R) + " |", "|---" * (len(MU_R) + 1) + "|"]
+        for s in MU_S:
+            texts = []
+            for r in MU_R:
+                runs = cells.get((s, r), [])
+                cv = f"({runs[0]['cv']:.2f})" if runs and runs[0]["cv"] > 0 else "(no layer)"
+                texts.append(" / ".join(f"{x['mf']:.2f}" for x in runs) + " " + cv if runs else "")
+            lines.append(f"| {s:g} | " + " | ".join(texts) + " |")
+    return "\n".join(lines) + "\n"
+
+
 def figure_maps(plt, p, path):
-    panels = [("blade", 0.0), ("blade", 4.0), ("blade", 15.0), ("roller", 0.0), ("roller", 15.0)]
-    fig, axes = plt.subplots(1, len(panels), figsize=(3.2 * len(panels), 3.4), constrained_layout=True)
-    for ax, (tool, bo) in zip(axes, panels):
+    fig, axes = plt.subplots(1, len(MAP_PANELS), figsize=(3.2 * len(MAP_PANELS), 3.4), constrained_layout=True)
+    for ax, (tool, bo) in zip(axes, MAP_PANELS):
         grid = np.array([[p.mean(tool, bo, MAP_SPEED, s, r) for s in MU_S] for r in MU_R])
         image = ax.imshow(grid, origin="lower", cmap="viridis", vmin=0, vmax=60)
         for j, r in enumerate(MU_R):
@@ -399,7 +421,7 @@ def main(argv=None):
     with open(os.path.join(out, "verdicts.json"), "w") as f:
         json.dump({"seed_spread_pp": p.spread, "seed_pairs": p.pairs, "cases": len(rows), "full_scene_cases": len(full),
                    "statements": results}, f, indent=1)
-    markdown = table(p, results)
+    markdown = table(p, results) + map_tables(rows)
     with open(os.path.join(out, "verdicts.md"), "w") as f:
         f.write(markdown)
     for source, name in ((args.study, "validation.csv"), (args.full, "validation-full.csv")):

@@ -95,6 +95,14 @@ for name in ("mf_maps.png", "cv_mf.png", "speed.png", "verdicts.md"):
     path = os.path.join(good, name)
     check(os.path.isfile(path) and os.path.getsize(path) > 1000, f"{name} written")
 
+with open(os.path.join(good, "verdicts.md")) as f:
+    md = f.read()
+titles = [f"{tool}, Bo {bo}, 100 mm/s" for tool, bo in (("blade", 0), ("blade", 4), ("blade", 15), ("roller", 0), ("roller", 15))]
+check(all(t in md for t in titles) and md.count("\n| 0.05 | ") == 5 and md.count("\n| 0.5 | ") == 5,
+      "verdicts.md has the five MF maps as tables, a row per mu_s")
+corner = mf_model("blade", 0.0, 0.1, 0.05, 0.005, None)
+check(f"| 0.05 | {corner - 0.4:.2f} / {corner + 0.4:.2f} (" in md, f"a map cell gives each seed's MF ({corner:.2f} +- 0.4)")
+
 broken = os.path.join(work, "broken")
 write_study(broken, broken="T2")
 done = run(broken)
