@@ -22,6 +22,7 @@
 #include <boost/property_tree/ptree.hpp>
 
 #include "Analysis/Spreading/MasterCurveFit.h"
+#include "Analysis/ToolMain.h"
 #include "IO/AtomicFile.h"
 #include "IO/JsonWriter.h"
 
@@ -31,9 +32,7 @@ const char* const program = "FitMasterCurve";
 constexpr std::uintmax_t maxSummaryBytes = 64u << 20;
 constexpr int maxSummaryDepth = 100;
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using BadInput = dpm::ToolBadInput;
 
 struct Points {
   std::vector<double> mf, cv;
@@ -226,14 +225,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const BadInput& e) {
-    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return dpm::runTool(program, [&] { return run(argc, argv); }); }

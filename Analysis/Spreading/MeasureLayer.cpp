@@ -7,13 +7,12 @@
 // Exit codes: 0 measured, 1 a failure while measuring, 2 bad input (a message naming it).
 #include <hdf5.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <stdexcept>
 #include <string>
 
 #include "Analysis/Spreading/LayerUniformity.h"
+#include "Analysis/ToolMain.h"
 #include "Boundaries/PeriodicBox.h"
 #include "IO/SnapshotReader.h"
 #include "Kernel/Options.h"
@@ -22,9 +21,7 @@ namespace {
 
 const char* const program = "MeasureLayer";
 
-struct BadInput : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using BadInput = dpm::ToolBadInput;
 
 std::string runFile(const std::string& run) {
   std::error_code ec;
@@ -99,14 +96,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const BadInput& e) {
-    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: error: %s\n", program, e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return dpm::runTool(program, [&] { return run(argc, argv); }); }
