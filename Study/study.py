@@ -311,6 +311,10 @@ def main(argv):
             if args.from_archive:
                 os.makedirs(study_json["out"], exist_ok=True)
                 archive.restore(study_json, args.from_archive)
+            study_file = os.path.join(study_json["out"], "study.json")
+            if os.path.isdir(study_json["out"]) and not os.path.isfile(study_file):
+                # the folder holds the study's cases now: its case table (with the fixed options) says which
+                case_runner.write_json(study_file, study_json)
             import collect
             collect.collect(study_json)
             return 0

@@ -394,7 +394,8 @@ def figure_speed(plt, p, full, path):
     for tool, style in (("blade", "o--"), ("roller", "s--")):
         line = sorted((r["tool-speed"], r["mf"]) for r in full if r["tool"] == tool)
         if line:
-            ax.plot([1000 * v for v, _ in line], [m for _, m in line], style, label=f"{tool}, Bo_50 = 0, full scene (1 mm wide)")
+            ax.plot([1000 * v for v, _ in line], [m for _, m in line], style, ms=11, mfc="none", mew=1.5,
+                    label=f"{tool}, Bo_50 = 0, mu_s 0.05, mu_r 0.005, full scene (1 mm wide)")
     ax.set_xscale("log")
     ax.set_xlabel("spreading speed v_T [mm/s]")
     ax.set_ylabel("MF [%] (error bars: 2 sigma of the seed spread)")

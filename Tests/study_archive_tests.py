@@ -54,6 +54,9 @@ class Archives(Folder):
         result = study(["collect", path, "--out", other, "--from-archive", kept])
         self.assertEqual(result.returncode, 0, result.stderr)
         self.assertEqual([r["status"] for r in self.read_csv(other)], ["finished", "finished"])
+        table = load_json(os.path.join(other, "study.json"))  # the fixed options, for validation_report
+        self.assertEqual((table["out"], table["fixed"]), (other, load_json(os.path.join(out, "study.json"))["fixed"]))
+        self.assertEqual(study(["collect", "--out", other]).returncode, 0, "the folder is a study folder now")
 
     def test_a_case_archived_with_other_options_is_left_out_and_rerun(self):
         out, log = os.path.join(self.dir, "out"), os.path.join(self.dir, "argv.log")
