@@ -31,6 +31,7 @@ LOW_S, HIGH_S, LOW_R, HIGH_R = MU_S[0], MU_S[-1], MU_R[0], MU_R[-1]
 MAP_SPEED = 0.1
 LINE_SPEEDS = (0.01, 0.05, MAP_SPEED)  # the speed lines of T5
 MAP_PANELS = [("blade", 0.0), ("blade", 4.0), ("blade", 15.0), ("roller", 0.0), ("roller", 15.0)]
+MAP_POINTS = [(s, r) for s in MU_S for r in MU_R]
 PAPER_FITS = {"blade": {"p2": (3.0, 0.4), "d2": (20.5, 1.0)}, "roller": {"p2": (3.0, 0.2), "d2": (23.5, 1.0)}}
 PAPER_MF_MAX = {"blade": 50.0, "roller": 60.0}  # %, the paper's summary
 
@@ -107,6 +108,16 @@ def difference(points, a, b):
     return d, s, bool(abs(d) > 2.0 * s)
 
 
+def mean_of(differences):
+    """The mean of (d, sigma, resolved) differences, and its sigma."""
+    return (float(np.mean([d for d, _, _ in differences])),
+            math.sqrt(sum(s * s for _, s, _ in differences)) / len(differences))
+
+
+def has_map(p, tool, bo):
+    return all(p.has(tool, bo, MAP_SPEED, s, r) for s, r in MAP_POINTS)
+
+
 def fmt(d, s):
     return f"{d:+.1f} ± {s:.1f}"
 
@@ -122,7 +133,7 @@ def t1(p):
     parts, ok, resolvable = [], True, True
     for tool in ("blade", "roller"):
         at = lambda s, r: (tool, 0.0, MAP_SPEED, s, r)  # noqa: E731
-        if not all(p.has(*at(s, r)) for s in MU_S for r in MU_R):
+        if not has_map(p, tool, 0.0):
             return {"verdict": "not run", "numbers": f"{tool}: the Bo 0 map is incomplete"}
         fall, fall_s, fall_resolved = difference(p, at(LOW_S, LOW_R), at(HIGH_S, LOW_R))
         along_r = [p.mean(*at(LOW_S, r)) for r in MU_R]
@@ -139,7 +150,7 @@ def t1(p):
 def t2(p, full):
     """The roller gives a higher MF than the blade everywhere; MF_max about 60 % against 50 %."""
     above, below, unresolved = 0, 0, 0
-    points = [(bo, s, r) for bo in (0.0, 15.0) for s in MU_S for r in MU_R]
+    points = [(bo, s, r) for bo in (0.0, 15.0) for s, r in MAP_POINTS]
     missing = sum(not (p.has("roller", bo, MAP_SPEED, s, r) and p.has("blade", bo, MAP_SPEED, s, r))
                   for bo, s, r in points)
     if missing:
@@ -164,27 +175,21 @@ def t2(p, full):
 
 
 def map_mean_difference(p, tool, bo_a, bo_b):
-    """Mean over the 3 x 3 map of MF(Bo a) - MF(Bo b) and its sigma."""
-    ds, ss = [], []
-    for s in MU_S:
-        for r in MU_R:
-            a, b = (tool, bo_a, MAP_SPEED, s, r), (tool, bo_b, MAP_SPEED, s, r)
-            if p.has(*a) and p.has(*b):
-                d, sigma, _ = difference(p, a, b)
-                ds.append(d)
-                ss.append(sigma)
-    if not ds:
+    """Mean over the 3 x 3 map of MF(Bo a) - MF(Bo b), its sigma, and the points that have both."""
+    pairs = [((tool, bo_a, MAP_SPEED, s, r), (tool, bo_b, MAP_SPEED, s, r)) for s, r in MAP_POINTS]
+    differences = [difference(p, a, b) for a, b in pairs if p.has(*a) and p.has(*b)]
+    if not differences:
         return math.nan, math.nan, 0
-    return float(np.mean(ds)), math.sqrt(sum(x * x for x in ss)) / len(ss), len(ds)
+    return (*mean_of(differences), len(differences))
 
 
 def t3(p):
     """Blade: Bo 0 -> 4 barely changes MF, Bo 15 lowers it."""
     d4, s4, n4 = map_mean_difference(p, "blade", 4.0, 0.0)
     d15, s15, n15 = map_mean_difference(p, "blade", 15.0, 0.0)
-    if n4 < 9 or n15 < 9:
-        return {"verdict": "not run", "numbers": f"the blade's Bo maps are incomplete ({n4} and {n15} of 9 points "
-                                                 "compare Bo 4 and Bo 15 with Bo 0)"}
+    if n4 < len(MAP_POINTS) or n15 < len(MAP_POINTS):
+        return {"verdict": "not run", "numbers": f"the blade's Bo maps are incomplete ({n4} and {n15} of "
+                                                 f"{len(MAP_POINTS)} points compare Bo 4 and Bo 15 with Bo 0)"}
     barely = abs(d4) < 2.0 * s4 or abs(d4) < abs(d15) / 3.0
     lowers = d15 < -2.0 * s15
     return {"verdict": verdict(barely and lowers),
@@ -195,12 +200,11 @@ def t3(p):
 def t4(p):
     """Blade at Bo 15: mu_r lowers MF strongly, mu_s raises it."""
     at = lambda s, r: ("blade", 15.0, MAP_SPEED, s, r)  # noqa: E731
-    if not all(p.has(*at(s, r)) for s in MU_S for r in MU_R):
+    if not has_map(p, "blade", 15.0):
         return {"verdict": "not run", "numbers": "the blade's Bo 15 map is incomplete"}
     by_r = [difference(p, at(s, HIGH_R), at(s, LOW_R)) for s in MU_S]
     by_s = [difference(p, at(HIGH_S, r), at(LOW_S, r)) for r in MU_R]
-    mean_r, sigma_r = np.mean([d for d, _, _ in by_r]), math.sqrt(sum(s * s for _, s, _ in by_r)) / 3
-    mean_s, sigma_s = np.mean([d for d, _, _ in by_s]), math.sqrt(sum(s * s for _, s, _ in by_s)) / 3
+    (mean_r, sigma_r), (mean_s, sigma_s) = mean_of(by_r), mean_of(by_s)
     lowers = mean_r < -2.0 * sigma_r
     raises = mean_s > 2.0 * sigma_s
     return {"verdict": verdict(lowers and raises, abs(mean_r) > 2 * sigma_r or abs(mean_s) > 2 * sigma_s),
