@@ -21,6 +21,9 @@ dpm_add_selftest(ParticleWallImpactOblique ParticleWallImpact --speed 0.1 --angl
 dpm_add_selftest(ParticleWallImpactAdhesive ParticleWallImpact --speed 0.02 --surface-energy 4e-4 --mu-s 0.5)
 dpm_add_selftest(ParticleParticleCollisionUnequal ParticleParticleCollision --radius 28e-6 --radius2 12e-6 --speed 0.2 --angle 20 --mu-s 0.5 --mu-r 0.1)
 dpm_add_selftest(ParticleParticleCollisionTimeRestitution ParticleParticleCollision --collision-time 1e-5 --restitution 0.4 --speed 0.1)
+# the contact begins within the first time step: the velocity before it is still the impact speed
+dpm_add_selftest(ParticleWallImpactContactInFirstStep ParticleWallImpact --speed 0.1 --gap 1e-6)
+dpm_add_selftest(ParticleParticleCollisionContactInFirstStep ParticleParticleCollision --speed 0.1 --gap 1e-6)
 # Chung & Ooi (2011) with Hertz-Mindlin (docs/verification.md): single runs against stored references
 # (test 1 glass pair at 2 x 10 m/s; test 2 Al alloy on the rigid plane; test 4 Al oxide at 45 deg, gross
 # sliding; test 6 Al alloy with backspin only at x = 0.6, gross sliding; test 8 Al alloy on the 1000x

@@ -53,19 +53,22 @@ class ParticleParticleCollision : public Simulation {
     const double approach = (range + gap_ * reff) / (speed_ * std::cos(a));
     if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
     recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
+    observe();  // the state before the first step: a contact may begin within it
   }
 
-  void actionsAfterTimeStep() override {
+  void actionsAfterTimeStep() override { observe(); }
+  bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
+  void actionsAfterSolve() override { recorder_->write(summary()); }
+
+ private:
+  void observe() {
     const ParticleStore& p = particles();
     const std::size_t mover = p.id[0] == 1 ? 0 : 1, target = 1 - mover;
     const double overlap = p.radius[0] + p.radius[1] - (p.position[mover] - p.position[target]).norm();
     recorder_->observe(time(), overlap, p.velocity[mover] - p.velocity[target], p.angularVelocity[mover],
                        p.force[mover]);
   }
-  bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
-  void actionsAfterSolve() override { recorder_->write(summary()); }
 
- private:
   SpeciesOptions species_;
   double radius_ = 18.5e-6, radius2_ = 0.0, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, spin2_ = 0.0;
   double density2_ = 0.0, modulus2_ = 0.0, gap_ = 0.01;

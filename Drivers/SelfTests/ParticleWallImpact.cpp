@@ -52,17 +52,20 @@ class ParticleWallImpact : public Simulation {
     const double approach = (range + gap_ * radius_) / (speed_ * std::cos(a));
     if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
     recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
+    observe();  // the state before the first step: a contact may begin within it
   }
 
-  void actionsAfterTimeStep() override {
-    const ParticleStore& p = particles();
-    recorder_->observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0],
-                       p.force[0] - p.mass[0] * gravity());
-  }
+  void actionsAfterTimeStep() override { observe(); }
   bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
   void actionsAfterSolve() override { recorder_->write(summary()); }
 
  private:
+  void observe() {
+    const ParticleStore& p = particles();
+    recorder_->observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0],
+                       p.force[0] - p.mass[0] * gravity());
+  }
+
   SpeciesOptions species_;
   double radius_ = 18.5e-6, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, gravity_ = 0.0;
   double wallModulus_ = 0.0, wallPoisson_ = -1.0, gap_ = 0.01;
