@@ -29,6 +29,13 @@ def read_json(path):
         return None
 
 
+def headline(summary):
+    """Where a case's summary.json keeps its mass_fraction and cv: the top level of a single spread,
+    `bed` (the whole bed) of a multi-layer run."""
+    bed = summary.get("bed")
+    return bed if isinstance(bed, dict) and isinstance(summary.get("layers"), dict) else summary
+
+
 def write_json(path, value, sort_keys=False):
     """Atomic: a reader sees the old file or the new one, never half of one."""
     tmp = path + ".tmp"

@@ -10,6 +10,9 @@ import case_runner
 
 RESULTS = ["mass_fraction", "cv", "energy_balance_error", "wall_seconds", "simulated_time",
            "particles_inserted", "layer_particles", "cv_xy", "phi_bar_xy_mean", "phi_bar_mean"]
+# Per layer of a multi-layer run (docs/multilayer.md, "What is measured"); its case's mass_fraction
+# and cv are those of the whole bed.
+LAYER_KEYS = ["mass_fraction", "cv", "slab_mass_fraction", "bed_mass_fraction", "bed_cv"]
 
 
 def number(value):
@@ -28,6 +31,34 @@ def energy_balance_error(summary):
     if "energy_balance_error" in summary:
         return summary["energy_balance_error"]
     return (summary.get("energy") or {}).get("balance_error")
+
+
+def layer_results(summary):
+    """A multi-layer run's (MultiLayerSpreading) layers: {key: one value per layer} for LAYER_KEYS,
+    or None for a single spread."""
+    layers = summary.get("layers")
+    if not isinstance(layers, dict) or not isinstance(layers.get("mass_fraction"), list):
+        return None
+    return {key: [number(v) for v in layers.get(key) or []] for key in LAYER_KEYS}
+
+
+def add_layer_columns(rows, summaries):
+    """Fills layers_completed and layer_<k>_<key> (k up to the most layers of any case, NaN where a
+    case has fewer) into the rows; returns those column names (none if no case has layers)."""
+    count = max((len(r["_layers"]["mass_fraction"]) for r in rows if r["_layers"]), default=0)
+    if not count:
+        return []
+    columns = ["layers_completed"]
+    for row, summary in zip(rows, summaries):
+        row["layers_completed"] = number(summary.get("layers_completed"))
+    for k in range(1, count + 1):
+        for key in LAYER_KEYS:
+            column = f"layer_{k}_{key}"
+            columns.append(column)
+            for row in rows:
+                values = (row["_layers"] or {}).get(key, [])
+                row[column] = values[k - 1] if k <= len(values) else math.nan
+    return columns
 
 
 def class_label(lo, hi):
@@ -54,8 +85,10 @@ def build_table(study_json):
         for f in factor_names:
             value = entry["factors"].get(f, study_json["fixed"].get(f, ""))
             row[f] = float(value) if numeric[f] and value != "" else value
-        row["mass_fraction"] = number(summary.get("mass_fraction"))
-        row["cv"] = number(summary.get("cv"))
+        row["_layers"] = layer_results(summary)
+        headline = case_runner.headline(summary)
+        row["mass_fraction"] = number(headline.get("mass_fraction"))
+        row["cv"] = number(headline.get("cv"))
         row["energy_balance_error"] = number(energy_balance_error(summary))
         for key in RESULTS[3:]:
             row[key] = number(summary.get(key))
@@ -76,7 +109,8 @@ def build_table(study_json):
         values = row["_retained"] if edges and row["_edges"] == edges else None
         for i, label in enumerate(classes):
             row[label] = number(values[i]) if values else math.nan
-    columns = ["index", "case", "status", "tool", "driver"] + factor_names + RESULTS + classes + ["reason"]
+    layered = add_layer_columns(rows, summaries)
+    columns = ["index", "case", "status", "tool", "driver"] + factor_names + RESULTS + layered + classes + ["reason"]
     parameters = {}
     for i, summary in enumerate(summaries):
         for key, value in (summary.get("parameters") or {}).items():

@@ -101,7 +101,7 @@ def run(study_json, out, jobs):
                     finished += 1
                     progress.durations.append(seconds)
                     summary = case_runner.read_json(os.path.join(folder, "summary.json")) or {}
-                    mf = summary.get("mass_fraction")
+                    mf = case_runner.headline(summary).get("mass_fraction")
                     progress.event(f"  finished {entry['name']} in {seconds:.1f} s"
                                    + (f" (MF {100 * mf:.2f} %)" if isinstance(mf, (int, float)) else ""))
                 else:

@@ -45,7 +45,8 @@ def make_parser(collect, command="collect"):
                formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("study", nargs="?", help="the study file (INI: [study], [fixed], [factors], [cases])")
     p.add_argument("--preset", help="a study of Study/presets/ (paper: Table 2, 756 cases; demo: 36 "
-                   "cases of the tiny scene, both tools; tiny: 4 blade cases of it)")
+                   "cases of the tiny scene, both tools; tiny: 4 blade cases of it; multilayer: 4 cases of "
+                   "MultiLayerSpreading; validation, validation-full: docs/validation.md)")
     p.add_argument("--out", help="study folder (default out/study/NAME); cases in OUT/cases/CASE/")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override or add a fixed option of every case (repeatable)")

@@ -32,7 +32,8 @@ def fit_panel(plot, rows):
     """The master-curve fit of Analysis/plot.py (FitMasterCurve of this build if built, else numpy)."""
     binary = os.path.join(build_dir(), "Analysis", "FitMasterCurve")
     binary = binary if os.access(binary, os.X_OK) else plot.find_fit_binary(None)
-    usable = [r for r in rows if r["mass_fraction"] > 0 and r["cv"] > 0]
+    # the master curve describes one layer: a multi-layer run's bed is plotted, not fitted
+    usable = [r for r in rows if r["mass_fraction"] > 0 and r["cv"] > 0 and not r.get("_layers")]
     fit, method = plot.fit_master_curve([r["_summary"] for r in usable], [100 * r["mass_fraction"] for r in usable],
                                         [r["cv"] for r in usable], binary)
     return (dict(fit, method=method, n=len(usable)) if fit else None), method

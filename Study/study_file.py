@@ -9,7 +9,8 @@
 [tools]    optional: tool name = driver (defaults: blade = BladeSpreading, roller = RollerSpreading)
 [slurm]    optional: options = extra sbatch options (--partition=short --time=4:00:00)
 
-`tool` (in [fixed] or [factors]) picks the driver and is not passed to it.
+`tool` (in [fixed] or [factors]) picks the driver and is not passed to it, unless [study] driver
+names the driver: then it is that driver's --tool option (MultiLayerSpreading --tool blade|roller).
 """
 import ast
 import configparser
@@ -250,8 +251,6 @@ def load(path, overrides=(), selects=()):
             raise StudyError(f"study file {path}: factor '{key}' has the name of a column of the results table")
     driver = parser.get("study", "driver", fallback=None)
     uses_tool = "tool" in fixed or "tool" in factors
-    if driver and uses_tool:
-        raise StudyError(f"study file {path}: give [study] driver or a tool (which picks the driver), not both")
     if not driver and not uses_tool:
         raise StudyError(f"study file {path}: no driver: set [study] driver = NAME or a tool factor")
     filters = []
@@ -274,12 +273,13 @@ def load(path, overrides=(), selects=()):
     cases, names = [], {}
     for setting in keep:
         tool = setting.get("tool", fixed.get("tool"))
-        if tool is not None and tool not in tools:
+        tool_picks_driver = tool is not None and not driver
+        if tool_picks_driver and tool not in tools:
             raise StudyError(f"study file {path}: tool '{tool}' has no driver; known tools: {', '.join(tools)} "
                              "(add it to [tools])")
-        options = {k: v for k, v in fixed.items() if k != "tool"}
-        options.update({k: v for k, v in setting.items() if k != "tool"})
-        case = Case(len(cases), folder_name(setting), tool, tools[tool] if tool else driver, setting, options)
+        options = {k: v for k, v in {**fixed, **setting}.items() if k != "tool" or not tool_picks_driver}
+        case = Case(len(cases), folder_name(setting), tool, tools[tool] if tool_picks_driver else driver, setting,
+                    options)
         if case.name.startswith("."):  # '..' (a tool named so) would escape the cases folder
             raise StudyError(f"study file {path}: case {case.index} gets the folder name {case.name!r}; a folder "
                              "name may not start with '.' (rename the tool or the level)")
