@@ -1,15 +1,14 @@
 // Sphere 1 (--radius) hits sphere 2 (--radius2, at rest at the origin) at --speed, --angle degrees
 // from the line of centres (z), with --spin about y (sphere 2: --spin2). Sphere 2 may be of another
 // density and (--normal hertz) Young's modulus.
-#include "Drivers/SelfTests/CollisionRecorder.h"
+#include "Drivers/SelfTests/CollisionSimulation.h"
 #include "Kernel/SpeciesOptions.h"
-#include "Kernel/Simulation.h"
 
 using namespace dpm;
 
-class ParticleParticleCollision : public Simulation {
+class ParticleParticleCollision : public CollisionSimulation {
  public:
-  ParticleParticleCollision() : Simulation("ParticleParticleCollision") { setTimeMax(2e-3); }
+  ParticleParticleCollision() : CollisionSimulation("ParticleParticleCollision") { setTimeMax(2e-3); }
 
  protected:
   void addOptions(Options& o) override {
@@ -52,27 +51,21 @@ class ParticleParticleCollision : public Simulation {
     // large spheres take longer than the default --time-max to cross their starting gap
     const double approach = (range + gap_ * reff) / (speed_ * std::cos(a));
     if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
-    recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
-    observe();  // the state before the first step: a contact may begin within it
+    startRecording(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
   }
 
-  void actionsAfterTimeStep() override { observe(); }
-  bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
-  void actionsAfterSolve() override { recorder_->write(summary()); }
-
- private:
-  void observe() {
+  void observe(CollisionRecorder& recorder) const override {
     const ParticleStore& p = particles();
     const std::size_t mover = p.id[0] == 1 ? 0 : 1, target = 1 - mover;
     const double overlap = p.radius[0] + p.radius[1] - (p.position[mover] - p.position[target]).norm();
-    recorder_->observe(time(), overlap, p.velocity[mover] - p.velocity[target], p.angularVelocity[mover],
-                       p.force[mover]);
+    recorder.observe(time(), overlap, p.velocity[mover] - p.velocity[target], p.angularVelocity[mover],
+                     p.force[mover]);
   }
 
+ private:
   SpeciesOptions species_;
   double radius_ = 18.5e-6, radius2_ = 0.0, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, spin2_ = 0.0;
   double density2_ = 0.0, modulus2_ = 0.0, gap_ = 0.01;
-  std::unique_ptr<CollisionRecorder> recorder_;
 };
 
 int main(int argc, char** argv) { return runDriver<ParticleParticleCollision>(argc, argv); }

@@ -3,16 +3,15 @@
 // the wall has its own material (--wall-youngs-modulus, rigid by default; --wall-poisson-ratio).
 #include <limits>
 
-#include "Drivers/SelfTests/CollisionRecorder.h"
+#include "Drivers/SelfTests/CollisionSimulation.h"
 #include "Kernel/SpeciesOptions.h"
-#include "Kernel/Simulation.h"
 #include "Walls/PlaneWall.h"
 
 using namespace dpm;
 
-class ParticleWallImpact : public Simulation {
+class ParticleWallImpact : public CollisionSimulation {
  public:
-  ParticleWallImpact() : Simulation("ParticleWallImpact") { setTimeMax(2e-3); }
+  ParticleWallImpact() : CollisionSimulation("ParticleWallImpact") { setTimeMax(2e-3); }
 
  protected:
   void addOptions(Options& o) override {
@@ -51,25 +50,19 @@ class ParticleWallImpact : public Simulation {
     // a large sphere takes longer than the default --time-max to cross its starting gap
     const double approach = (range + gap_ * radius_) / (speed_ * std::cos(a));
     if (!options().given("time-max") && 2.0 * approach + 1e-3 > timeMax()) setTimeMax(2.0 * approach + 1e-3);
-    recorder_ = std::make_unique<CollisionRecorder>(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
-    observe();  // the state before the first step: a contact may begin within it
+    startRecording(Vec3(0, 0, 1), Vec3(1, 0, 0), Vec3(0, 1, 0), range);
   }
 
-  void actionsAfterTimeStep() override { observe(); }
-  bool continueSolve() override { return !recorder_ || !recorder_->finished(); }
-  void actionsAfterSolve() override { recorder_->write(summary()); }
+  void observe(CollisionRecorder& recorder) const override {
+    const ParticleStore& p = particles();
+    recorder.observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0],
+                     p.force[0] - p.mass[0] * gravity());
+  }
 
  private:
-  void observe() {
-    const ParticleStore& p = particles();
-    recorder_->observe(time(), p.radius[0] - p.position[0].z(), p.velocity[0], p.angularVelocity[0],
-                       p.force[0] - p.mass[0] * gravity());
-  }
-
   SpeciesOptions species_;
   double radius_ = 18.5e-6, speed_ = 0.1, angle_ = 0.0, spin_ = 0.0, gravity_ = 0.0;
   double wallModulus_ = 0.0, wallPoisson_ = -1.0, gap_ = 0.01;
-  std::unique_ptr<CollisionRecorder> recorder_;
 };
 
 int main(int argc, char** argv) { return runDriver<ParticleWallImpact>(argc, argv); }
