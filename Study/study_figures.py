@@ -33,7 +33,10 @@ def fit_panel(plot, rows):
     binary = os.path.join(build_dir(), "Analysis", "FitMasterCurve")
     binary = binary if os.access(binary, os.X_OK) else plot.find_fit_binary(None)
     # the master curve describes one layer: a multi-layer run's bed is plotted, not fitted
+    layered = sum(1 for r in rows if r.get("_layers"))
     usable = [r for r in rows if r["mass_fraction"] > 0 and r["cv"] > 0 and not r.get("_layers")]
+    if layered and not usable:
+        return None, f"no fit: the master curve is one layer's; the {layered} multi-layer runs are plotted, not fitted"
     fit, method = plot.fit_master_curve([r["_summary"] for r in usable], [100 * r["mass_fraction"] for r in usable],
                                         [r["cv"] for r in usable], binary)
     return (dict(fit, method=method, n=len(usable)) if fit else None), method

@@ -9,6 +9,7 @@
 #include <string>
 #include <Eigen/Geometry>
 
+#include "Drivers/Spreading/ToolReturnPath.h"
 #include "Kernel/Simulation.h"
 #include "Walls/ConvexPolyhedronWall.h"
 #include "Walls/CylinderWall.h"
@@ -275,6 +276,65 @@ TEST(WallMotion, GeneralMotionAndConstantVelocityPlane) {
   ASSERT_EQ(found.size(), 1u);
   expectRelative(found[0].overlap, 1e-8, 1e-6);
   expectVec(found[0].wallVelocity, Vec3(0, 0, 0.02), 0.0);
+}
+
+// ---- the multi-layer tool's way back ---------------------------------------------------------
+
+// MultiLayerSpreading's return from x = 3 mm: up 0.3 mm, back to x = 0, down 0.2 mm, at most
+// 0.5 m/s and g/2 vertically (or without the acceleration limit).
+ToolReturnPath returnFromThreeMillimetres(double maxVerticalAcceleration) {
+  return ToolReturnPath::plan(Vec3(3e-3, 0, 0), 0.1, 1e-4, 2e-4, 1e-4, 0.5, maxVerticalAcceleration);
+}
+
+TEST(ToolReturnPath, EachLegStartsAndEndsAtRestWithinItsSpeedAndAcceleration) {
+  const ToolReturnPath p = returnFromThreeMillimetres(0.5 * g);
+  expectVec(p.displacement(0.0), Vec3(3e-3, 0, 0), 0.0);
+  expectVec(p.displacement(p.times[1]), Vec3(3e-3, 0, 3e-4), 1e-15);
+  expectVec(p.displacement(p.times[2]), Vec3(0, 0, 3e-4), 1e-15);
+  expectVec(p.displacement(p.endTime() + 1.0), Vec3(0, 0, 1e-4), 0.0);
+  // the lift and the lowering are set by the acceleration (pi sqrt(dz / g)), the way back by the speed
+  expectRelative(p.times[1] - p.times[0], M_PI * std::sqrt(3e-4 / g), 1e-12);
+  expectRelative(p.times[2] - p.times[1], M_PI * 3e-3 / (2 * 0.5), 1e-12);
+  expectRelative(p.times[3] - p.times[2], M_PI * std::sqrt(2e-4 / g), 1e-12);
+  double topSpeed = 0.0, topVerticalAcceleration = 0.0;
+  const double h = 1e-6;
+  for (double t = p.times[0] + h; t < p.endTime() - h; t += 1e-5) {
+    const Vec3 v = p.velocity(t);
+    expectVec(v, (p.displacement(t + h) - p.displacement(t - h)) / (2 * h), 1e-6);
+    topSpeed = std::max(topSpeed, v.norm());
+    topVerticalAcceleration = std::max(topVerticalAcceleration, std::abs(p.velocity(t + h).z() - p.velocity(t - h).z()) / (2 * h));
+  }
+  EXPECT_LE(topSpeed, 0.5 * (1 + 1e-9));
+  EXPECT_GT(topSpeed, 0.499);
+  EXPECT_LE(topVerticalAcceleration, 0.5 * g * (1 + 1e-6));
+  for (double t : p.times) EXPECT_LT(p.velocity(t).norm(), 1e-12);
+}
+
+// A grain lying on the tool (a plane following the path) rides the lift and the lowering without
+// leaving it; with the legs only as slow as the speed requires, the stop at the top throws it off.
+double highestFlightOverTheTool(const std::string& name, const ToolReturnPath& path) {
+  WallScene scene;
+  PlaneWall* tool = nullptr;
+  const SpeciesParameters s;
+  double highest = 0.0;
+  scene.setup = [&](WallScene& sim) {
+    sim.species().add(s);
+    tool = &sim.addWall<PlaneWall>(Vec3(0, 0, 1), Vec3::Zero());
+    path.apply(*tool);
+    const double sag = sphereMass(radius, s.density) * g / s.normalStiffness;
+    sim.particles().add(path.displacement(0.0) + Vec3(0, 0, radius - sag), Vec3::Zero(), radius, s.density, 0);
+  };
+  scene.afterStep = [&](WallScene& sim) {
+    const double gap = sim.particles().position[0].z() - radius - tool->point().z();
+    highest = std::max(highest, gap);
+  };
+  scene.runFor(name, path.endTime() + 0.02);
+  return highest;
+}
+
+TEST(ToolReturnPath, AGrainOnTheToolStaysOnIt) {
+  EXPECT_LT(highestFlightOverTheTool("return-limited", returnFromThreeMillimetres(0.5 * g)), 1e-9);
+  EXPECT_GT(highestFlightOverTheTool("return-unlimited", returnFromThreeMillimetres(0.0)), 1e-3);
 }
 
 // ---- the roller ------------------------------------------------------------------------------

@@ -3,8 +3,8 @@
 Bo 0, 2 jobs. With [study] driver = MultiLayerSpreading the tool factor is the driver's --tool: the
 blade case's summary equals the self-test MultiLayerSpreadingTiny's reference (the same options),
 the roller case spread with the roller. results.csv and results.h5 hold each layer's values and the
-bed's MF and cv as the case's mass_fraction and cv, as the summaries give them. A driver without
---tool is refused with the option named.
+bed's MF and cv as the case's mass_fraction and cv, as the summaries give them; the master curve
+(one layer's) is not fitted to them. A driver without --tool is refused with the option named.
 usage: study_multilayer_test.py SOURCE_DIR BUILD_DIR [tiny-scene options: --key value ...]"""
 import csv
 import json
@@ -79,6 +79,10 @@ def main():
     with h5py.File(os.path.join(OUT, "results.h5")) as f:
         check(list(f["cases/layer_2_mass_fraction"][:]) == [summaries[t]["layers"]["mass_fraction"][1]
                                                            for t in ("blade", "roller")], "results.h5 layer 2")
+
+    with open(os.path.join(OUT, "figures", "fits.json")) as f:
+        fits = json.load(f)
+    check(all("multi-layer runs are plotted, not fitted" in fit["method"] for fit in fits.values()), f"fits {fits}")
 
     # a driver without --tool gets the tool as an option it does not have
     path = os.path.join(OUT, "blade-tool.ini")

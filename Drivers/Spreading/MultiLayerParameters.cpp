@@ -14,8 +14,8 @@ void MultiLayerParameters::addOptions(Options& o) {
   o.add("dose-volume", doseVolume, "m^3", "solid volume of powder dosed in front of the tool for each layer after "
         "the first (mass = --density x volume); 0: the first heap's --powder-volume (the paper's heap)",
         Range::atLeast(0.0));
-  o.add("return-speed", returnSpeed, "m/s", "speed of the tool's return between layers (lifted, moved back above "
-        "the bed, lowered)", {0.0, 10.0, true, false});
+  o.add("return-speed", returnSpeed, "m/s", "top speed of the tool's return between layers (lifted, moved back "
+        "above the bed, lowered; each leg from rest to rest, lifting and lowering at most g/2)", {0.0, 10.0, true, false});
   o.add("lift-height", liftHeight, "m", "how far above its next spreading height the tool moves back",
         {0.0, 0.1, true, false});
 }

@@ -57,7 +57,7 @@ void MultiLayerSpreading::layerAtRest(double t) {
 
 void MultiLayerSpreading::startReturn(double t) {
   returnPath_ = ToolReturnPath::plan(tool().wall().displacement(), t, scene_.gap, options_.liftHeight,
-                                     toolRaise(layer_ + 1), options_.returnSpeed);
+                                     toolRaise(layer_ + 1), options_.returnSpeed, returnVerticalAcceleration());
   returnPath_.apply(tool().wall());
   returning_ = true;
   returnTouchChecks_ = 0.0;
@@ -105,7 +105,9 @@ std::string MultiLayerSpreading::phase() const {
 double MultiLayerSpreading::expectedEndTime() const {
   // the current layer's end, then each layer still to come with its return, as long as the first
   const int after = options_.layers - layer_;
-  const double returnTime = (scene_.length + 2.0 * (scene_.gap + options_.liftHeight)) / options_.returnSpeed;
+  const double returnTime = ToolReturnPath::plan(Vec3(scene_.length, 0, 0), 0.0, scene_.gap, options_.liftHeight,
+                                                 scene_.gap, options_.returnSpeed, returnVerticalAcceleration())
+                                .endTime();
   if (returning_) {
     const double perLayer = records_.front().relaxEndTime;
     return returnPath_.endTime() + double(after) * perLayer + double(after - 1) * returnTime;

@@ -45,6 +45,8 @@ class MultiLayerSpreading : public SpreadingSimulation {
  private:
   // The tool's height above its first spreading height while it spreads layer k.
   double toolRaise(int k) const { return double(k - 1) * scene_.gap; }
+  // half of gravity: a grain lying on the tool stays on it while the tool lifts and lowers
+  double returnVerticalAcceleration() const { return 0.5 * gravity().norm(); }
   void startReturn(double t);
   void doseHeap(double t);
   // Layer k as the particles are now, its phi_bar map and that of the bed up to its top.
