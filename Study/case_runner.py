@@ -29,11 +29,17 @@ def read_json(path):
         return None
 
 
+def is_multilayer(summary):
+    """A multi-layer run's summary (MultiLayerSpreading): per-layer arrays in `layers`, the whole bed in `bed`."""
+    layers = summary.get("layers")
+    return isinstance(layers, dict) and isinstance(layers.get("mass_fraction"), list) and \
+        isinstance(summary.get("bed"), dict)
+
+
 def headline(summary):
     """Where a case's summary.json keeps its mass_fraction and cv: the top level of a single spread,
     `bed` (the whole bed) of a multi-layer run."""
-    bed = summary.get("bed")
-    return bed if isinstance(bed, dict) and isinstance(summary.get("layers"), dict) else summary
+    return summary["bed"] if is_multilayer(summary) else summary
 
 
 def write_json(path, value, sort_keys=False):

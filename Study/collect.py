@@ -36,10 +36,9 @@ def energy_balance_error(summary):
 def layer_results(summary):
     """A multi-layer run's (MultiLayerSpreading) layers: {key: one value per layer} for LAYER_KEYS,
     or None for a single spread."""
-    layers = summary.get("layers")
-    if not isinstance(layers, dict) or not isinstance(layers.get("mass_fraction"), list):
+    if not case_runner.is_multilayer(summary):
         return None
-    return {key: [number(v) for v in layers.get(key) or []] for key in LAYER_KEYS}
+    return {key: [number(v) for v in summary["layers"].get(key) or []] for key in LAYER_KEYS}
 
 
 def add_layer_columns(rows, summaries):

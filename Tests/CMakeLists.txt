@@ -162,7 +162,7 @@ add_test(NAME analysis.MeasureLayer COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOU
 add_test(NAME study.unit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME study.archive COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_archive_tests.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 add_test(NAME study.local_tiny COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_local_tiny_test.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# the multilayer preset on the tiny scene (2 layers, both tools; about 40 s on 2 cores)
+# the multilayer preset on the tiny scene (2 layers, both tools; about 20 s on 2 cores)
 add_test(NAME study.multilayer COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/study_multilayer_test.py
                                 ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${DPM_MULTILAYER_TINY})
 add_test(NAME study.slurm_tiny COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_slurm_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
